@@ -1,0 +1,5 @@
+add_library(wetmix_core STATIC particles.cpp pair_table.cpp time_step.cpp walls.cpp
+                               neighbor_list.cpp simulation.cpp contact_forces.cpp)
+target_include_directories(wetmix_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(wetmix_core PUBLIC wetmix_models Eigen3::Eigen OpenMP::OpenMP_CXX
+                                  PRIVATE fmt::fmt wetmix_warnings)

@@ -1,0 +1,133 @@
+#include "core/neighbor_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace wetmix::core {
+
+void PairList::resize(std::size_t n) {
+  pairs.resize(n);
+  history.assign(n, models::Effects::States{});
+  holds_state.assign(n, 0);
+}
+
+std::int64_t NeighborGrid::cell_index(const Vec3& x) const {
+  std::array<std::int64_t, 3> c{};
+  for (int d = 0; d < 3; ++d) {
+    c[d] = static_cast<std::int64_t>(std::floor((x[d] - origin_[d]) / cell_));
+    c[d] = std::clamp<std::int64_t>(c[d], 0, dims_[d] - 1);
+  }
+  return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0];
+}
+
+void NeighborGrid::sort(ParticleStore& store, double cell_size) {
+  const std::size_t n = store.size();
+  Vec3 lo = Vec3::Constant(0.0), hi = Vec3::Constant(0.0);
+  if (n > 0) lo = hi = store.position[0];
+  for (const auto& x : store.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  cell_ = cell_size;
+  // Bound the cell count (a stray particle far away must not allocate a huge grid).
+  const double max_cells = 8.0 * static_cast<double>(n) + 64.0;
+  for (;;) {
+    double total = 1.0;
+    for (int d = 0; d < 3; ++d) total *= std::floor((hi[d] - lo[d]) / cell_) + 1.0;
+    if (total <= max_cells) break;
+    cell_ *= 1.25;
+  }
+  origin_ = lo;
+  for (int d = 0; d < 3; ++d)
+    dims_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / cell_)) + 1;
+  const std::size_t cells = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);
+
+  // Counting sort by cell.
+  cell_of_.resize(n);
+  cell_start_.assign(cells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_of_[i] = static_cast<std::uint32_t>(cell_index(store.position[i]));
+    ++cell_start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  order_.resize(n);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  store.reorder(order_);
+}
+
+void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int threads,
+                               PairList& out) {
+  const std::size_t n = store.size();
+  thread_pairs_.resize(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    auto& mine = thread_pairs_[omp_get_thread_num()];
+    mine.clear();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& xi = store.position[i];
+      const double ri = store.radius[i];
+      const std::int64_t c = cell_index(xi);
+      const std::int64_t cx = c % dims_[0], cy = (c / dims_[0]) % dims_[1],
+                         cz = c / (dims_[0] * dims_[1]);
+      for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, dims_[2] - 1);
+           ++z)
+        for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0);
+             y <= std::min(cy + 1, dims_[1] - 1); ++y) {
+          const std::int64_t row = (z * dims_[1] + y) * dims_[0];
+          const std::int64_t x0 = std::max<std::int64_t>(cx - 1, 0),
+                             x1 = std::min(cx + 1, dims_[0] - 1);
+          // Cells x0..x1 of a row are contiguous in the sorted arrays.
+          const std::uint32_t begin =
+              std::max<std::uint32_t>(cell_start_[row + x0], static_cast<std::uint32_t>(i + 1));
+          const std::uint32_t end = cell_start_[row + x1 + 1];
+          for (std::uint32_t j = begin; j < end; ++j) {
+            const double cut = ri + store.radius[j] + extra;
+            if ((store.position[j] - xi).squaredNorm() >= cut * cut) continue;
+            const auto a = static_cast<std::uint32_t>(i);
+            mine.push_back(store.id[a] < store.id[j] ? std::array{a, j} : std::array{j, a});
+          }
+        }
+    }
+  }
+  std::size_t total = 0;
+  for (const auto& t : thread_pairs_) total += t.size();
+  out.resize(total);
+  std::size_t k = 0;
+  for (const auto& t : thread_pairs_)
+    for (const auto& p : t) out.pairs[k++] = p;
+}
+
+static std::uint64_t pair_key(std::uint32_t id_a, std::uint32_t id_b) {
+  return (static_cast<std::uint64_t>(id_a) << 32) | id_b;
+}
+
+void HistoryCarrier::save(const ParticleStore& store, const PairList& list) {
+  saved_.clear();
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    if (!list.holds_state[p]) continue;
+    const auto [a, b] = list.pairs[p];
+    saved_.push_back({pair_key(store.id[a], store.id[b]), list.history[p]});
+  }
+  std::sort(saved_.begin(), saved_.end(),
+            [](const Entry& x, const Entry& y) { return x.key < y.key; });
+}
+
+void HistoryCarrier::restore(const ParticleStore& store, PairList& list) const {
+  if (saved_.empty()) return;
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    const auto [a, b] = list.pairs[p];
+    const std::uint64_t key = pair_key(store.id[a], store.id[b]);
+    auto it = std::lower_bound(saved_.begin(), saved_.end(), key,
+                               [](const Entry& e, std::uint64_t k) { return e.key < k; });
+    if (it != saved_.end() && it->key == key) {
+      list.history[p] = it->state;
+      list.holds_state[p] = 1;
+    }
+  }
+}
+
+}  // namespace wetmix::core

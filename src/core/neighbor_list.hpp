@@ -1,0 +1,61 @@
+// Uniform cell grid with a Verlet skin: particles are sorted by cell (spatial
+// order, for cache locality) and every pair closer than R_i + R_j + extra is
+// listed once, oriented so that the lower id comes first — contact history
+// keeps its sign whatever the array order.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/particles.hpp"
+#include "models/registry.hpp"
+
+namespace wetmix::core {
+
+struct PairList {
+  std::vector<std::array<std::uint32_t, 2>> pairs;  // indices, id[first] < id[second]
+  std::vector<models::Effects::States> history;     // per pair
+  std::vector<std::uint8_t> holds_state;            // touching or bonded last step
+
+  std::size_t size() const { return pairs.size(); }
+  void resize(std::size_t n);
+};
+
+class NeighborGrid {
+ public:
+  // Sorts the particles into cell order (reordering `store`) and returns the
+  // permutation: new index k holds old index order()[k].
+  void sort(ParticleStore& store, double cell_size);
+  // Lists all pairs with |xi − xj| < Ri + Rj + extra (cell_size of the last
+  // sort must be ≥ 2 R_max + extra). History is left for the caller.
+  void build_pairs(const ParticleStore& store, double extra, int threads, PairList& out);
+  const std::vector<std::uint32_t>& order() const { return order_; }
+
+ private:
+  Vec3 origin_ = Vec3::Zero();
+  double cell_ = 1.0;
+  std::array<std::int64_t, 3> dims_{1, 1, 1};
+  std::vector<std::uint32_t> cell_start_;  // per cell, first particle; size cells + 1
+  std::vector<std::uint32_t> cell_of_;     // per particle (before sort: scratch)
+  std::vector<std::uint32_t> order_;
+  std::vector<std::vector<std::array<std::uint32_t, 2>>> thread_pairs_;
+
+  std::int64_t cell_index(const Vec3& x) const;
+};
+
+// Carries contact history across a rebuild, keyed by the particles' ids.
+class HistoryCarrier {
+ public:
+  void save(const ParticleStore& store, const PairList& list);
+  void restore(const ParticleStore& store, PairList& list) const;
+
+ private:
+  struct Entry {
+    std::uint64_t key;
+    models::Effects::States state;
+  };
+  std::vector<Entry> saved_;
+};
+
+}  // namespace wetmix::core

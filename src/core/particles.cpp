@@ -1,0 +1,56 @@
+#include "core/particles.hpp"
+
+#include <numbers>
+
+namespace wetmix::core {
+
+std::uint32_t ParticleStore::add(const Vec3& x, double r, double density, std::int32_t mat,
+                                 const Vec3& v, const Vec3& w) {
+  const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double inertia_value = 0.4 * m * r * r;  // solid sphere
+  position.push_back(x);
+  velocity.push_back(v);
+  omega.push_back(w);
+  force.push_back(Vec3::Zero());
+  torque.push_back(Vec3::Zero());
+  rolling_torque.push_back(Vec3::Zero());
+  rolling_resistance.push_back(0.0);
+  radius.push_back(r);
+  mass.push_back(m);
+  inertia.push_back(inertia_value);
+  inv_mass.push_back(1.0 / m);
+  inv_inertia.push_back(1.0 / inertia_value);
+  material.push_back(mat);
+  id.push_back(next_id);
+  return next_id++;
+}
+
+template <class T>
+static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order,
+                    std::vector<T>& tmp) {
+  tmp.resize(a.size());
+  for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
+  a.swap(tmp);
+}
+
+void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
+  thread_local std::vector<Vec3> tv;
+  thread_local std::vector<double> td;
+  thread_local std::vector<std::int32_t> ti;
+  thread_local std::vector<std::uint32_t> tu;
+  for (auto* a : {&position, &velocity, &omega, &force, &torque, &rolling_torque})
+    permute(*a, order, tv);
+  for (auto* a : {&rolling_resistance, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
+    permute(*a, order, td);
+  permute(material, order, ti);
+  permute(id, order, tu);
+}
+
+void ParticleStore::clear_forces() {
+  for (auto& f : force) f.setZero();
+  for (auto& t : torque) t.setZero();
+  for (auto& t : rolling_torque) t.setZero();
+  for (auto& m : rolling_resistance) m = 0.0;
+}
+
+}  // namespace wetmix::core

@@ -1,0 +1,182 @@
+#include "core/simulation.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace wetmix::core {
+
+using models::ContactKinematics;
+using models::ContactResult;
+using models::Effects;
+
+Simulation::Simulation(std::vector<Material> materials, PairTable pairs, SimulationConfig config)
+    : materials_(std::move(materials)), pairs_(std::move(pairs)), config_(config) {
+  if (config_.threads < 1) config_.threads = omp_get_max_threads();
+  buffers_.resize(config_.threads);
+}
+
+std::uint32_t Simulation::add_particle(const Vec3& x, double radius, int material, const Vec3& v,
+                                       const Vec3& w) {
+  const double density = materials_.at(material).props.density;
+  const auto id = store_.add(x, radius, density, material, v, w);
+  slots_.resize(store_.size() * kWallSlots);
+  max_radius_ = std::max(max_radius_, radius);
+  min_radius_ = store_.size() == 1 ? radius : std::min(min_radius_, radius);
+  list_valid_ = false;
+  forces_ready_ = false;
+  return id;
+}
+
+int Simulation::add_wall(std::unique_ptr<Wall> wall) {
+  walls_.push_back(std::move(wall));
+  wall_loads_.resize(walls_.size());
+  for (auto& b : buffers_) b.walls.resize(walls_.size());
+  forces_ready_ = false;
+  return static_cast<int>(walls_.size()) - 1;
+}
+
+void Simulation::resume_at(double time, std::uint64_t steps) {
+  time_ = time;
+  steps_ = steps;
+  for (auto& w : walls_) w->update(time_);
+  list_valid_ = true;
+  forces_ready_ = true;
+}
+
+std::size_t Simulation::contact_count() const {
+  std::size_t n = 0;
+  for (auto h : list_.holds_state) n += h;
+  return n;
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    e += 0.5 * store_.mass[i] * store_.velocity[i].squaredNorm() +
+         0.5 * store_.inertia[i] * store_.omega[i].squaredNorm();
+  return e;
+}
+
+void Simulation::step() {
+  if (!forces_ready_) {
+    for (auto& w : walls_) w->update(time_);
+    compute_forces();
+    forces_ready_ = true;
+  }
+  const double dt = config_.dt;
+  kick(0.5 * dt);
+  drift();
+  time_ += dt;
+  ++steps_;
+  for (auto& w : walls_) w->update(time_);
+  compute_forces();
+  kick(0.5 * dt);
+  check_state();
+}
+
+void Simulation::run(std::uint64_t steps) {
+  for (std::uint64_t s = 0; s < steps; ++s) step();
+}
+
+bool Simulation::needs_rebuild() const {
+  if (!list_valid_ || reference_.size() != store_.size()) return true;
+  const double half = 0.5 * config_.skin;
+  const double limit = half * half;
+  const std::size_t n = store_.size();
+  int moved = 0;
+#pragma omp parallel for num_threads(config_.threads) reduction(| : moved) schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    moved |= (store_.position[i] - reference_[i]).squaredNorm() > limit;
+  return moved != 0;
+}
+
+void Simulation::rebuild() {
+  if (config_.skin <= 0.0) config_.skin = 0.6 * min_radius_;
+  const double extra = config_.skin + pairs_.max_range();
+  carrier_.save(store_, list_);
+  grid_.sort(store_, 2.0 * max_radius_ + extra);
+  // Wall-contact slots move with their particles.
+  const auto& order = grid_.order();
+  slots_next_.resize(slots_.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    std::copy_n(slots_.begin() + order[k] * kWallSlots, kWallSlots,
+                slots_next_.begin() + k * kWallSlots);
+  slots_.swap(slots_next_);
+  grid_.build_pairs(store_, extra, config_.threads, list_);
+  carrier_.restore(store_, list_);
+  reference_ = store_.position;
+  list_valid_ = true;
+  ++rebuilds_;
+}
+
+void Simulation::compute_forces() {
+  if (needs_rebuild()) rebuild();
+  store_.clear_forces();
+  for (auto& l : wall_loads_) l = WallLoad{};
+  pair_forces();
+  if (config_.threads > 1) reduce_buffers();
+  wall_forces();
+}
+
+void Simulation::kick(double h) {
+  const std::size_t n = store_.size();
+  const Vec3 g = config_.gravity;
+  auto& s = store_;
+#pragma omp parallel for num_threads(config_.threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    s.velocity[i] += h * (s.force[i] * s.inv_mass[i] + g);
+    Vec3 w = s.omega[i] + h * s.inv_inertia[i] * s.torque[i];
+    // CDT torques may stop the spin component they oppose, never reverse it.
+    const Vec3 d = h * s.inv_inertia[i] * s.rolling_torque[i];
+    const double dn = d.norm();
+    if (dn > 0.0) {
+      const Vec3 u = d / dn;
+      const double along = w.dot(u);
+      if (along < 0.0 && dn > -along)
+        w -= along * u;
+      else
+        w += d;
+    }
+    // Type A: the summed magnitude acts against the current spin (physics.md §2 guard).
+    const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
+    if (m > 0.0) {
+      const double wn = w.norm();
+      w = wn <= m ? Vec3::Zero() : Vec3(w * (1.0 - m / wn));
+    }
+    s.omega[i] = w;
+  }
+}
+
+void Simulation::drift() {
+  const std::size_t n = store_.size();
+  const double dt = config_.dt;
+  auto& s = store_;
+#pragma omp parallel for num_threads(config_.threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) s.position[i] += dt * s.velocity[i];
+}
+
+void Simulation::check_state() const {
+  const auto& s = store_;
+  const double vmax2 = config_.max_speed * config_.max_speed;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const bool finite =
+        s.position[i].allFinite() && s.velocity[i].allFinite() && s.omega[i].allFinite();
+    if (!finite || s.velocity[i].squaredNorm() > vmax2)
+      throw InstabilityError(
+          fmt::format("particle {} at t = {:.6g} s: {} (likely cause: time step too large for the "
+                      "stiffness, or particles filled overlapping)",
+                      s.id[i], time_, finite ? "speed above the limit" : "non-finite state"),
+          s.id[i], time_);
+    if (config_.domain && !config_.domain->contains(s.position[i]))
+      throw InstabilityError(
+          fmt::format("particle {} at t = {:.6g} s left the domain at ({:.4g}, {:.4g}, {:.4g}) "
+                      "(likely cause: it passed through a wall — time step too large or wall open)",
+                      s.id[i], time_, s.position[i].x(), s.position[i].y(), s.position[i].z()),
+          s.id[i], time_);
+  }
+}
+
+}  // namespace wetmix::core

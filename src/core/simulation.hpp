@@ -1,0 +1,128 @@
+// The DEM step loop: velocity Verlet over particles and walls, a Verlet-skin
+// neighbour list, contact history that survives rebuilds, parallel forces.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/neighbor_list.hpp"
+#include "core/pair_table.hpp"
+#include "core/particles.hpp"
+#include "core/walls.hpp"
+
+namespace wetmix::core {
+
+struct SimulationConfig {
+  double dt = 1e-6;
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);
+  double skin = 0.0;  // Verlet skin (m); 0 picks 0.3 × smallest diameter at the first build
+  int threads = 1;
+  std::optional<Eigen::AlignedBox3d> domain;  // leaving it stops the run
+  double max_speed = 200.0;                   // m/s; faster means the run went unstable
+};
+
+// A failed run: names the particle, the time and the likely cause.
+struct InstabilityError : std::runtime_error {
+  InstabilityError(const std::string& what, std::uint32_t id, double t)
+      : std::runtime_error(what), particle_id(id), time(t) {}
+  std::uint32_t particle_id;
+  double time;
+};
+
+// Per particle a few wall-contact slots with their history, moved with the
+// particle when the arrays are reordered.
+struct WallSlot {
+  std::int32_t wall = -1;
+  Vec3 normal = Vec3::Zero();
+  models::Effects::States state{};
+};
+
+// Force and torque (about the world origin) the particles exert on one wall.
+struct WallLoad {
+  Vec3 force = Vec3::Zero();
+  Vec3 torque = Vec3::Zero();
+};
+
+class Simulation {
+ public:
+  static constexpr int kWallSlots = 4;
+
+  Simulation(std::vector<Material> materials, PairTable pairs, SimulationConfig config);
+
+  ParticleStore& particles() { return store_; }
+  const ParticleStore& particles() const { return store_; }
+  const std::vector<Material>& materials() const { return materials_; }
+  const PairTable& pair_table() const { return pairs_; }
+  const SimulationConfig& config() const { return config_; }
+
+  std::uint32_t add_particle(const Vec3& x, double radius, int material,
+                             const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero());
+  int add_wall(std::unique_ptr<Wall> wall);
+  const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
+
+  void step();
+  void run(std::uint64_t steps);
+
+  double time() const { return time_; }
+  std::uint64_t step_count() const { return steps_; }
+  double dt() const { return config_.dt; }
+  std::uint64_t rebuild_count() const { return rebuilds_; }
+  std::size_t pair_count() const { return list_.size(); }
+  std::size_t contact_count() const;
+  const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
+
+  double kinetic_energy() const;  // translational + rotational
+  // Current particle-step throughput bookkeeping lives in the app.
+
+  // State needed to resume bit-identically (io/checkpoint writes and reads it).
+  PairList& pair_list() { return list_; }
+  std::vector<WallSlot>& wall_slots() { return slots_; }
+  std::vector<Vec3>& reference_positions() { return reference_; }
+  // After a checkpoint restored every array (forces included: recomputing them
+  // would advance the contact history twice).
+  void resume_at(double time, std::uint64_t steps);
+
+ private:
+  std::vector<Material> materials_;
+  PairTable pairs_;
+  SimulationConfig config_;
+  ParticleStore store_;
+  std::vector<std::unique_ptr<Wall>> walls_;
+
+  NeighborGrid grid_;
+  PairList list_;
+  HistoryCarrier carrier_;
+  std::vector<Vec3> reference_;  // positions at the last rebuild
+  std::vector<WallSlot> slots_, slots_next_;
+  bool list_valid_ = false;
+  bool forces_ready_ = false;
+
+  struct ThreadBuffers {
+    std::vector<Vec3> force, torque, rolling;
+    std::vector<double> resistance;
+    std::vector<WallLoad> walls;
+  };
+  std::vector<ThreadBuffers> buffers_;
+  std::vector<WallLoad> wall_loads_;
+
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t rebuilds_ = 0;
+  double max_radius_ = 0.0, min_radius_ = 0.0;
+
+  bool needs_rebuild() const;
+  void rebuild();
+  void compute_forces();
+  void pair_forces();
+  void wall_forces();
+  void reduce_buffers();
+  void kick(double h);
+  void drift();
+  void check_state() const;
+};
+
+}  // namespace wetmix::core

@@ -1,0 +1,58 @@
+// Walls: anything a particle can touch that is not a particle. A wall reports
+// the contacts of one sphere; the core computes the forces with the same effects
+// as for particle pairs (R* = R_p, m* = m_p, physics.md §1).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace wetmix::core {
+
+using Vec3 = Eigen::Vector3d;
+
+struct WallHit {
+  Vec3 normal;      // unit, from the wall towards the sphere centre
+  double distance;  // centre to surface; overlap = R − distance
+  Vec3 point;       // closest point on the wall (world frame)
+};
+
+class Wall {
+ public:
+  Wall(std::string name, int material) : name_(std::move(name)), material_(material) {}
+  virtual ~Wall() = default;
+
+  // Moves the wall to its pose at time t (called once per step, before queries).
+  virtual void update(double) {}
+  // Contacts of the sphere (centre, radius) within radius + margin; writes at
+  // most `max` hits and returns how many. Called concurrently from threads.
+  virtual int find(const Vec3& centre, double radius, double margin, WallHit* out,
+                   int max) const = 0;
+  // Wall velocity at a world point and its angular velocity (v + ω × r).
+  virtual Vec3 velocity_at(const Vec3&) const { return Vec3::Zero(); }
+  virtual Vec3 angular_velocity() const { return Vec3::Zero(); }
+  // A bounding box beyond which no particle can touch (broad phase).
+  virtual bool may_touch(const Vec3&, double) const { return true; }
+
+  const std::string& name() const { return name_; }
+  int material() const { return material_; }
+
+ private:
+  std::string name_;
+  int material_;
+};
+
+// An infinite analytic plane through `point` with unit `normal` (towards the
+// particles); the particles' side is where (x − point)·n > 0.
+class PlaneWall final : public Wall {
+ public:
+  PlaneWall(std::string name, int material, const Vec3& point, const Vec3& normal,
+            const Vec3& velocity = Vec3::Zero());
+  void update(double t) override;
+  int find(const Vec3& centre, double radius, double margin, WallHit* out, int max) const override;
+  Vec3 velocity_at(const Vec3&) const override { return velocity_; }
+
+ private:
+  Vec3 origin_, point_, normal_, velocity_;
+};
+
+}  // namespace wetmix::core

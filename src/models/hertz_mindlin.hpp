@@ -1,0 +1,75 @@
+// Hertz–Mindlin (no slip) with the EDEM damping: the base model of the paper
+// (its eq. 1–4) and of EDEM. Formulas: physics.md §1, EDEM "Hertz-Mindlin (no
+// slip)" help page; Tsuji et al. (1992) for the δ^(1/4) damping form.
+#pragma once
+
+#include <cmath>
+
+#include "models/effect.hpp"
+
+namespace wetmix::models {
+
+struct HertzMindlin : EffectBase {
+  static constexpr const char* name = "hertz_mindlin";
+
+  enum class CapForce { Contact, Elastic };  // which normal force bounds |Ft|
+
+  struct Params {
+    double e_star = 0.0;   // 1/E* = (1−νi²)/Ei + (1−νj²)/Ej          (paper eq. 3)
+    double g_star = 0.0;   // 1/G* = (2−νi)/Gi + (2−νj)/Gj             (physics.md §1)
+    double damping = 0.0;  // −2 sqrt(5/6) β ≥ 0, β = ln e/sqrt(ln²e + π²)
+    double mu_s = 0.0;     // static friction coefficient
+    CapForce cap = CapForce::Contact;
+  };
+  struct State {
+    Vec3 spring = Vec3::Zero();  // tangential displacement ξ
+  };
+
+  static EffectInfo info();
+  static Params configure(const PairInputs& in);
+  static bool active(const Params&) { return true; }
+
+  // Fn = (4/3) E* sqrt(R*) δ^(3/2) (paper eq. 1), Sn = 2E* sqrt(R*δ),
+  // Fd = −2 sqrt(5/6) β sqrt(Sn m*) vn (EDEM; vn < 0 approaching, so Fd > 0).
+  static void normal(const ContactKinematics& k, const Params& p, State&, ContactResult& r) {
+    const double a = std::sqrt(k.r_eff * k.overlap);
+    const double sn = 2.0 * p.e_star * a;
+    r.contact_radius = a;
+    r.normal_elastic += (2.0 / 3.0) * sn * k.overlap;
+    r.normal_damping -= p.damping * std::sqrt(sn * k.m_eff) * k.normal_speed();
+  }
+
+  // Ft = −St ξ − γt vt, St = 8 G* sqrt(R*δ) (paper eq. 2, Mindlin), γt = −2 sqrt(5/6) β
+  // sqrt(St m*); |Ft| ≤ μs Fn (Coulomb). ξ is turned into the current tangent plane
+  // keeping its length; in slip ξ is reset to the limit and no damping is added
+  // (LIGGGHTS tangential_model_history; physics.md §1).
+  static void tangential(const ContactKinematics& k, const Params& p, State& s, ContactResult& r) {
+    const Vec3& n = k.normal;
+    const Vec3 vt = k.relative_velocity - k.normal_speed() * n;
+    const double old_len2 = s.spring.squaredNorm();
+    s.spring -= s.spring.dot(n) * n;
+    const double new_len2 = s.spring.squaredNorm();
+    if (new_len2 > 0.0) s.spring *= std::sqrt(old_len2 / new_len2);
+    s.spring += vt * k.dt;
+
+    const double st = 8.0 * p.g_star * r.contact_radius;
+    const double fn = p.cap == CapForce::Contact ? r.normal_contact() : r.normal_elastic;
+    const double limit = p.mu_s * std::max(fn, 0.0);
+    const Vec3 spring_force = -st * s.spring;
+    const double f2 = spring_force.squaredNorm();
+    if (f2 > limit * limit) {
+      const double scale = f2 > 0.0 ? limit / std::sqrt(f2) : 0.0;
+      r.tangential += spring_force * scale;
+      s.spring *= scale;
+    } else {
+      r.tangential += spring_force - p.damping * std::sqrt(st * k.m_eff) * vt;
+    }
+  }
+
+  static void separated(State& s) { s.spring.setZero(); }
+};
+
+// β = ln e / sqrt(ln²e + π²) (EDEM; physics.md §1). e = 1 gives 0.
+double damping_ratio_from_restitution(double restitution);
+
+}  // namespace wetmix::models
