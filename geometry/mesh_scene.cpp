@@ -1,0 +1,147 @@
+// Embree scene of one body and the contact query. Embree culls in single
+// precision; every distance is recomputed here in double.
+#include "geometry/mesh_scene.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "geometry/contact_rule.hpp"
+#include "geometry/errors.hpp"
+#include "geometry/mesh_topology.hpp"
+#include "geometry/scene_impl.hpp"
+
+namespace wetmix::geometry {
+namespace {
+
+// Distances within this fraction of the mesh diagonal count as equal: far
+// above double round-off of a closest point, far below any real feature size.
+constexpr double kRelativeLengthTolerance = 1e-9;
+
+struct QueryState {
+  const TriangleMesh* mesh;
+  Eigen::Vector3d centre;
+  double radius;
+  std::vector<Candidate>* candidates;
+};
+
+Candidate make_candidate(const TriangleMesh& mesh, uint32_t t, const Eigen::Vector3d& c) {
+  const Triangle& tri = mesh.triangles[t];
+  const TrianglePoint tp = closest_point_on_triangle(c, mesh.vertices[tri[0]],
+                                                     mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+  Candidate cand{};
+  cand.alive = true;
+  cand.contact.triangle = t;
+  cand.contact.feature = tp.feature;
+  const Eigen::Vector3d& n = mesh.face_normals[t];
+  if (tp.feature == Feature::Face) {
+    // Plane distance is exact to round-off, unlike |c - p| of a projected point.
+    const double height = n.dot(c - mesh.vertices[tri[0]]);
+    cand.feature_id = t;
+    cand.contact.point = c - height * n;
+    cand.contact.distance = std::abs(height);
+    cand.contact.normal = height >= 0.0 ? n : Eigen::Vector3d(-n);
+    return cand;
+  }
+  cand.feature_id =
+      tp.feature == Feature::Edge ? mesh.triangle_edges[t][tp.local_index] : tri[tp.local_index];
+  cand.contact.point = tp.point;
+  const Eigen::Vector3d offset = c - tp.point;
+  cand.contact.distance = offset.norm();
+  const bool on_surface = cand.contact.distance == 0.0;
+  cand.contact.normal = on_surface ? n : Eigen::Vector3d(offset / cand.contact.distance);
+  return cand;
+}
+
+bool collect_candidate(RTCPointQueryFunctionArguments* args) {
+  auto* state = static_cast<QueryState*>(args->userPtr);
+  Candidate cand = make_candidate(*state->mesh, args->primID, state->centre);
+  if (cand.contact.distance <= state->radius) {
+    cand.parent = static_cast<uint32_t>(state->candidates->size());
+    state->candidates->push_back(cand);
+  }
+  return false;  // the query radius is unchanged
+}
+
+// Orientation-independent dihedral test: a flipped neighbour is compared with
+// its normal turned back.
+std::vector<uint8_t> classify_smooth_edges(const TriangleMesh& mesh, double cos_flat) {
+  std::vector<uint8_t> smooth(mesh.edges.size(), 0);
+  for (std::size_t e = 0; e < mesh.edges.size(); ++e) {
+    if (mesh.edge_triangles.count(e) != 2) continue;
+    const uint32_t* t = mesh.edge_triangles.begin(e);
+    const auto [a, b] = mesh.edges[e];
+    const bool consistent =
+        direction_along(mesh.triangles[t[0]], a, b) != direction_along(mesh.triangles[t[1]], a, b);
+    const double cos_angle =
+        (consistent ? 1.0 : -1.0) * mesh.face_normals[t[0]].dot(mesh.face_normals[t[1]]);
+    smooth[e] = cos_angle > cos_flat ? 1 : 0;
+  }
+  return smooth;
+}
+
+}  // namespace
+
+MeshScene::MeshScene(TriangleMesh mesh, double flat_angle_deg) {
+  if (!(flat_angle_deg >= 0.0 && flat_angle_deg < 90.0)) {
+    throw MeshError(mesh.source,
+                    "flat_angle_deg must be in [0, 90), got " + std::to_string(flat_angle_deg));
+  }
+  impl_ = std::make_unique<Impl>();
+  Impl& s = *impl_;
+  s.flat_angle_deg = flat_angle_deg;
+  s.cos_flat = std::cos(flat_angle_deg * std::numbers::pi / 180.0);
+  s.mesh = std::move(mesh);
+  s.bounds = s.mesh.bounds();
+  s.tolerance = kRelativeLengthTolerance * s.bounds.diagonal().norm();
+  s.edge_is_smooth = classify_smooth_edges(s.mesh, s.cos_flat);
+  s.has_volume = s.mesh.is_closed() && s.mesh.is_consistently_oriented();
+  s.outward = s.mesh.signed_volume() > 0.0;
+  build_embree_scene(s);
+}
+
+MeshScene::~MeshScene() = default;
+MeshScene::MeshScene(MeshScene&&) noexcept = default;
+MeshScene& MeshScene::operator=(MeshScene&&) noexcept = default;
+
+void MeshScene::query(const Eigen::Vector3d& c, double search_radius,
+                      std::vector<SurfaceContact>& out) const {
+  thread_local RuleScratch scratch;
+  scratch.candidates.clear();
+  out.clear();
+  if (!(search_radius >= 0.0)) return;
+  const Impl& s = *impl_;
+  QueryState state{&s.mesh, c, search_radius, &scratch.candidates};
+  RTCPointQuery q;
+  q.x = static_cast<float>(c.x());
+  q.y = static_cast<float>(c.y());
+  q.z = static_cast<float>(c.z());
+  q.time = 0.0f;
+  q.radius = static_cast<float>(search_radius + s.float_padding);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(s.scene, &q, &context, collect_candidate, &state);
+  if (scratch.candidates.empty()) return;
+  const SurfaceRule rule{s.mesh, s.edge_is_smooth, s.cos_flat, s.tolerance};
+  reduce_to_surface_contacts(rule, scratch, out);
+}
+
+const TriangleMesh& MeshScene::mesh() const {
+  return impl_->mesh;
+}
+Eigen::AlignedBox3d MeshScene::bounds() const {
+  return impl_->bounds;
+}
+double MeshScene::flat_angle_deg() const {
+  return impl_->flat_angle_deg;
+}
+double MeshScene::length_tolerance() const {
+  return impl_->tolerance;
+}
+bool MeshScene::has_volume() const {
+  return impl_->has_volume;
+}
+
+}  // namespace wetmix::geometry
