@@ -1,0 +1,79 @@
+#include "render/camera.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "render/error.hpp"
+
+namespace wetmix::render {
+namespace {
+constexpr double kFrameMargin = 1.08;  // leaves a thin border around the bounds
+
+double degrees_to_radians(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
+}  // namespace
+
+Camera camera_preset(std::string_view name, const Eigen::AlignedBox3d& bounds) {
+  if (bounds.isEmpty()) throw RenderError("camera.preset", "empty scene bounds");
+  Camera camera;
+  const Eigen::Vector3d centre = bounds.center();
+  const double radius = std::max(0.5 * bounds.diagonal().norm(), 1e-6);
+  // The bounding sphere subtends the vertical field of view: sin(fov/2) = R / distance.
+  const double distance =
+      kFrameMargin * radius / std::sin(0.5 * degrees_to_radians(camera.fov_y_deg));
+  Eigen::Vector3d direction;  // from target to eye
+  if (name == "front") {
+    direction = {0, -1, 0};
+  } else if (name == "side") {
+    direction = {1, 0, 0};
+  } else if (name == "top") {
+    direction = {0, 0, 1};
+    camera.up = {0, 1, 0};
+  } else if (name == "iso") {
+    direction = Eigen::Vector3d(1, -1, 1).normalized();
+  } else {
+    throw RenderError("camera.preset", "unknown preset '" + std::string(name) +
+                                           "' (expected front, side, top or iso)");
+  }
+  camera.target = centre;
+  camera.eye = centre + distance * direction;
+  return camera;
+}
+
+Eigen::Matrix4d view_matrix(const Camera& camera) {
+  // gluLookAt: rows are the camera axes (right, up, back) in world coordinates.
+  const Eigen::Vector3d back = (camera.eye - camera.target).normalized();
+  const Eigen::Vector3d right = camera.up.cross(back).normalized();
+  const Eigen::Vector3d true_up = back.cross(right);
+  if (!right.allFinite() || right.norm() < 0.5)
+    throw RenderError("camera.up", "up vector is parallel to the view direction");
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.block<1, 3>(0, 0) = right.transpose();
+  view.block<1, 3>(1, 0) = true_up.transpose();
+  view.block<1, 3>(2, 0) = back.transpose();
+  view.block<3, 1>(0, 3) = -view.block<3, 3>(0, 0) * camera.eye;
+  return view;
+}
+
+Eigen::Matrix4d projection_matrix(const Camera& camera, double aspect, double near_m,
+                                  double far_m) {
+  // gluPerspective: f = cot(fov_y / 2); z maps [-near, -far] to NDC [-1, 1].
+  const double f = 1.0 / std::tan(0.5 * degrees_to_radians(camera.fov_y_deg));
+  Eigen::Matrix4d projection = Eigen::Matrix4d::Zero();
+  projection(0, 0) = f / aspect;
+  projection(1, 1) = f;
+  projection(2, 2) = (far_m + near_m) / (near_m - far_m);
+  projection(2, 3) = 2.0 * far_m * near_m / (near_m - far_m);
+  projection(3, 2) = -1.0;
+  return projection;
+}
+
+double pixels_per_metre_at_target(const Camera& camera, int image_height) {
+  // Pinhole model: the image height spans 2·d·tan(fov/2) metres at depth d.
+  const double depth = (camera.target - camera.eye).norm();
+  return image_height / (2.0 * depth * std::tan(0.5 * degrees_to_radians(camera.fov_y_deg)));
+}
+
+}  // namespace wetmix::render
