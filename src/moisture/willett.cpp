@@ -45,6 +45,11 @@ WillettCoefficients willett_coefficients(double dimensionless_volume, double con
   return f;
 }
 
+bool willett_in_validated_range(double dimensionless_volume, double contact_angle) {
+  return dimensionless_volume > 0.0 && dimensionless_volume <= 0.1 && contact_angle >= 0.0 &&
+         contact_angle < 50.0 * std::numbers::pi / 180.0;  // physics.md §4b
+}
+
 double willett_radius(double radius_1, double radius_2) {
   require_positive(radius_1, "radius_1");
   require_positive(radius_2, "radius_2");

@@ -18,6 +18,10 @@ struct WillettCoefficients {
 // Willett's polynomials in ln V* and θ (physics.md §4b; valid for θ < 50°, V* < 0.1).
 WillettCoefficients willett_coefficients(double dimensionless_volume, double contact_angle);
 
+// True inside the range Willett's regression was fitted on: V* <= 0.1 and θ < 50° (physics.md §4b).
+// Outside it the functions still evaluate (extrapolate); the caller decides whether to warn.
+bool willett_in_validated_range(double dimensionless_volume, double contact_angle);
+
 // The bridge radius of paper eq. 9: 1/R = (1/R1 + 1/R2)/2, i.e. R = 2 R1 R2 / (R1 + R2).
 double willett_radius(double radius_1, double radius_2);
 

@@ -53,6 +53,40 @@ TEST(Cohesion, SjkrIsTheSmallOverlapLimitOfTheLensArea) {
   }
 }
 
+namespace {
+// Toroidal bridge between equal touching spheres, θ = 0, filling angle β (Fisher 1926; Lian et al.
+// 1993): meridian radius r1 = R(1 - cos β)/cos β, neck radius r2 = R sin β - r1(1 - sin β);
+// volume by integrating the meniscus radius r1 + r2 - sqrt(r1² - z²) minus the two sphere caps.
+struct ToroidalBridge {
+  double volume = 0.0;
+  double neck_radius = 0.0;
+};
+ToroidalBridge toroidal_bridge(double radius, double beta) {
+  const double h = radius * (1.0 - std::cos(beta));
+  const double r1 = h / std::cos(beta);
+  const double r2 = radius * std::sin(beta) - r1 * (1.0 - std::sin(beta));
+  const int n = 4000;
+  double half = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double z = (i + 0.5) * h / n;
+    half += std::numbers::pi * std::pow(r2 + r1 - std::sqrt(r1 * r1 - z * z), 2) * h / n;
+  }
+  const double cap = std::numbers::pi * h * h * (3.0 * radius - h) / 3.0;
+  return {2.0 * (half - cap), r2};
+}
+}  // namespace
+
+TEST(Cohesion, BridgeNeckAreaMatchesTheToroidalNeck) {
+  const double r = 0.006;
+  for (double beta : {0.02, 0.1, 0.3}) {
+    const auto bridge = toroidal_bridge(r, beta);
+    const double exact = std::numbers::pi * bridge.neck_radius * bridge.neck_radius;
+    const double area =
+        wm::cohesion_contact_area(wm::CohesionArea::bridge_neck, r, r, 0.0, bridge.volume);
+    EXPECT_NEAR(area / exact, 1.0, 0.06) << "beta " << beta;  // leading order in β
+  }
+}
+
 TEST(Cohesion, HertzOverlapInvertsPaperEq1) {
   const double e_star = 1.23e10, r_star = 0.003, load = 0.0238;
   const double delta = wm::hertz_overlap_under_load(load, e_star, r_star);

@@ -80,6 +80,16 @@ TEST(Willett, RuptureDistances) {
   EXPECT_NEAR(wm::willett_radius(0.006, 0.0025), 0.06 / 17.0, 1e-15);
 }
 
+TEST(Willett, ValidatedRange) {
+  EXPECT_TRUE(wm::willett_in_validated_range(0.1, 0.0));
+  EXPECT_FALSE(wm::willett_in_validated_range(0.11, 0.0));
+  EXPECT_FALSE(wm::willett_in_validated_range(0.01, 51.0 * std::numbers::pi / 180));
+  // Paper sand (R = 2.5 mm, ρ = 2500, n_c = 6): V* = 3.49 ω leaves the range above ω = 0.0286.
+  const double per_moisture = 8.0 * std::numbers::pi * 2500.0 / 18000.0;
+  EXPECT_TRUE(wm::willett_in_validated_range(per_moisture * 0.028, 0.0));
+  EXPECT_FALSE(wm::willett_in_validated_range(per_moisture * 0.029, 0.0));
+}
+
 TEST(Willett, BadInputThrows) {
   EXPECT_THROW(wm::willett_force(0.0, 0.0, kR, kR, kWater), wm::InputError);
   EXPECT_THROW(wm::willett_force(0.0, 1e-12, -kR, kR, kWater), wm::InputError);
