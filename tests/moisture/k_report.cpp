@@ -63,6 +63,20 @@ void print_weight_line(const char* label, const wm::WetGrain& g, double k, doubl
   std::printf(" %.3g |\n", bridge / (std::numbers::pi * r_star * delta));
 }
 
+// The recommended convention for the sand-pebble pairs of Table 9: δ_ref = Hertz overlap of the
+// pair under the sand grain's weight, E* from paper eq. 3.
+void print_pair_line(const wm::CohesionSample& s, double k_table) {
+  const double young_p = 2.0 * 8e9 * 1.35, young_s = 2.0 * 1e8 * 1.25;
+  const double e_star = 1.0 / ((1 - 0.35 * 0.35) / young_p + (1 - 0.25 * 0.25) / young_s);
+  const double weight = s.b.density * 4.0 / 3.0 * std::numbers::pi * std::pow(s.b.radius, 3) * 9.81;
+  const double delta =
+      wm::hertz_overlap_under_load(weight, e_star, wm::effective_radius(s.a.radius, s.b.radius));
+  const wm::CohesionConvention convention{wm::CohesionArea::edem_v2, delta, 0.0};
+  const double k = wm::cohesion_energy_density(s.a, s.b, {}, {}, convention);
+  std::printf("| pair ω_p=%.3g ω_s=%.3g | δ_w %.3g | k %.3g | table %.3g |\n", s.a.moisture,
+              s.b.moisture, delta, k, k_table);
+}
+
 }  // namespace
 
 int main() {
@@ -89,5 +103,9 @@ int main() {
   for (const auto& s : t8)
     if (s.cohesion_energy_density > 0)
       print_weight_line("sand", s.a, s.cohesion_energy_density, e_sand);
+  for (const auto& s : t9) print_pair_line(s, s.cohesion_energy_density);
+  const auto joint = wm::fit_cohesion_convention(all, {}, {}, wm::CohesionArea::edem_v2, 0.0);
+  std::printf("\njoint δ_ref %.3g m: cohesion at the weight overlap = F_bridge x δ_w/δ_ref\n",
+              joint.area_scale);
   return 0;
 }

@@ -101,6 +101,18 @@ TEST(PaperFits, Eq12ReproducesTable2AveragesToTheStatedQuality) {
   EXPECT_GE(r_squared(r.moisture, kTable2Average, eq12), 0.97);
 }
 
+TEST(PaperFits, CurvesPeakAtThePapersSlurryThresholds) {
+  // §3.1.2 puts the capillary -> slurry transition at the angle maximum: 0.75 % and 10.9 %.
+  const auto argmax = [](const std::function<double(double)>& curve, double top) {
+    double best = 0.0;
+    for (int i = 0; i <= 10000; ++i)
+      if (curve(top * i / 10000) > curve(best)) best = top * i / 10000;
+    return best;
+  };
+  EXPECT_NEAR(argmax(wm::pebble_repose_angle_eq11, 0.017), 0.0075, 0.0002);
+  EXPECT_NEAR(argmax(wm::sand_repose_angle_eq12, 0.121), 0.109, 0.002);
+}
+
 TEST(PaperFits, CurvesAreDefinedOnTheMeasuredRangeOnly) {
   EXPECT_THROW(wm::pebble_repose_angle_eq11(-1e-4), wm::InputError);
   EXPECT_THROW(wm::pebble_repose_angle_eq11(0.5), wm::InputError);  // 0.5 % read as a fraction
