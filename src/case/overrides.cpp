@@ -1,0 +1,178 @@
+#include "case/overrides.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <charconv>
+
+#include "case/input_error.hpp"
+#include "case/table_reader.hpp"
+
+namespace wetmix::casefile {
+namespace {
+
+struct Override {
+  std::string path;
+  std::string value_text;
+  std::vector<std::string> segments;
+};
+
+class OverrideError {
+ public:
+  OverrideError(const std::string& file, const Override& o) : file_(file), override_(o) {}
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError(file_, 0, "", message, override_.path);
+  }
+
+ private:
+  const std::string& file_;
+  const Override& override_;
+};
+
+Override split_override(const std::string& argument, const std::string& file) {
+  const auto equals = argument.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw InputError(file, 0, "--set", fmt::format("expected PATH=VALUE, got \"{}\"", argument));
+  }
+  Override o{argument.substr(0, equals), argument.substr(equals + 1), {}};
+  std::size_t begin = 0;
+  while (begin <= o.path.size()) {
+    const auto dot = std::min(o.path.find('.', begin), o.path.size());
+    o.segments.push_back(o.path.substr(begin, dot - begin));
+    begin = dot + 1;
+  }
+  if (std::any_of(o.segments.begin(), o.segments.end(), [](const auto& s) { return s.empty(); })) {
+    throw InputError(file, 0, "", "empty path segment", o.path);
+  }
+  return o;
+}
+
+std::string quoted_key(const std::string& key) {
+  std::string out = "\"";
+  for (char c : key) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// Parses `"k1"."k2"... = VALUE` with the override as source; a bare word becomes a string.
+toml::table parse_value_document(const Override& o, std::size_t first_segment,
+                                 const OverrideError& error) {
+  std::string keys;
+  for (std::size_t i = first_segment; i < o.segments.size(); ++i) {
+    if (!keys.empty()) keys.append(".");
+    keys.append(quoted_key(o.segments[i]));
+  }
+  const std::string source = std::string(kOverrideTag) + o.path;
+  try {
+    toml::table doc = toml::parse(keys + " = " + o.value_text, source);
+    if (doc.size() == 1) return doc;
+  } catch (const toml::parse_error& e) {
+    const bool looks_structured = o.value_text.find_first_of("[{\"'") != std::string::npos;
+    if (looks_structured || o.value_text.find('\n') != std::string::npos) {
+      error.fail(fmt::format("VALUE is not a TOML value: {}", e.description()));
+    }
+  }
+  if (o.value_text.find('\n') != std::string::npos) error.fail("VALUE spans several lines");
+  return toml::parse(keys + " = " + quoted_key(o.value_text), source);
+}
+
+std::optional<std::size_t> as_index(const std::string& segment) {
+  std::size_t index = 0;
+  const auto [end, ec] = std::from_chars(segment.data(), segment.data() + segment.size(), index);
+  if (ec != std::errc() || end != segment.data() + segment.size()) return std::nullopt;
+  return index;
+}
+
+bool entry_matches(const toml::table& entry, const std::string& segment, bool by_pair) {
+  if (by_pair) {
+    const auto* pair = entry.get_as<toml::array>("materials");
+    if (pair == nullptr || pair->size() != 2) return false;
+    const auto a = (*pair)[0].value<std::string>();
+    const auto b = (*pair)[1].value<std::string>();
+    return a && b && (*a + "-" + *b == segment || *b + "-" + *a == segment);
+  }
+  const auto name = entry.get_as<std::string>("name");
+  return name != nullptr && name->get() == segment;
+}
+
+std::string entry_names(const toml::array& array, bool by_pair) {
+  std::vector<std::string> names;
+  for (const auto& item : array) {
+    const auto* entry = item.as_table();
+    if (entry == nullptr) continue;
+    if (by_pair) {
+      const auto* pair = entry->get_as<toml::array>("materials");
+      if (pair && pair->size() == 2) {
+        names.push_back((*pair)[0].value_or(std::string("?")) + "-" +
+                        (*pair)[1].value_or(std::string("?")));
+      }
+    } else if (const auto name = entry->get_as<std::string>("name")) {
+      names.push_back(name->get());
+    }
+  }
+  return names.empty() ? "none" : join_names(names);
+}
+
+// The index of the element of `array` named by `segment` (index, `name` or material pair).
+std::size_t find_entry(toml::array& array, const Override& o, std::size_t i,
+                       const OverrideError& error) {
+  const std::string& segment = o.segments[i];
+  if (const auto index = as_index(segment)) {
+    if (*index >= array.size()) {
+      error.fail(fmt::format("index {} is out of range ({} has {} entries)", *index,
+                             o.segments[i - 1], array.size()));
+    }
+    return *index;
+  }
+  const bool by_pair = i == 1 && o.segments[0] == "interactions";
+  for (std::size_t k = 0; k < array.size(); ++k) {
+    const auto* entry = array[k].as_table();
+    if (entry != nullptr && entry_matches(*entry, segment, by_pair)) return k;
+  }
+  error.fail(fmt::format("no {} entry named \"{}\" (entries: {})", o.segments[i - 1], segment,
+                         entry_names(array, by_pair)));
+}
+
+void apply_one(toml::table& root, const Override& o, const std::string& file) {
+  const OverrideError error(file, o);
+  toml::node* current = &root;
+  for (std::size_t i = 0; i < o.segments.size(); ++i) {
+    const std::string& segment = o.segments[i];
+    const bool last = i + 1 == o.segments.size();
+    if (auto* table = current->as_table()) {
+      toml::node* child = table->get(segment);
+      if (child == nullptr || last) {
+        toml::table doc = parse_value_document(o, i, error);
+        table->insert_or_assign(segment, std::move(*doc.get(segment)));
+        return;
+      }
+      current = child;
+    } else if (auto* array = current->as_array()) {
+      const std::size_t index = find_entry(*array, o, i, error);
+      if (last) {
+        toml::table doc = parse_value_document(o, i, error);
+        array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(index),
+                       std::move(*doc.get(segment)));
+        return;
+      }
+      current = &(*array)[index];
+    } else {
+      error.fail(fmt::format("{} is a {}, not a table or array",
+                             fmt::join(o.segments.begin(), o.segments.begin() + i, "."),
+                             toml_type_name(*current)));
+    }
+  }
+}
+
+}  // namespace
+
+void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
+                     const std::string& file) {
+  for (const std::string& argument : overrides)
+    apply_one(root, split_override(argument, file), file);
+}
+
+}  // namespace wetmix::casefile

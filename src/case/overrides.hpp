@@ -1,0 +1,18 @@
+#pragma once
+// --set PATH=VALUE overrides, applied to the parsed TOML tree before validation (internal).
+
+#include <toml++/toml.h>
+
+#include <string>
+#include <vector>
+
+namespace wetmix::casefile {
+
+// Applies each "PATH=VALUE" in order. Array entries are named by their `name` (interactions by
+// "a-b" of their materials, either order) or by their index. VALUE is parsed as a TOML value; a
+// bare word becomes a string. Nodes it creates carry the source path "--set PATH", so the
+// validation names the override instead of a line. Throws InputError.
+void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
+                     const std::string& file);
+
+}  // namespace wetmix::casefile
