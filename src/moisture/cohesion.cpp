@@ -10,7 +10,8 @@ namespace wetmix::moisture {
 
 double effective_radius(double radius_1, double radius_2) {
   require_positive(radius_1, "radius_1");
-  require_positive(radius_2, "radius_2");
+  require_radius(radius_2, "radius_2");
+  if (std::isinf(radius_2)) return radius_1;           // flat wall: R* = R_particle
   return radius_1 * radius_2 / (radius_1 + radius_2);  // paper eq. 4
 }
 
@@ -29,8 +30,8 @@ double cohesion_contact_area(CohesionArea area, double radius_1, double radius_2
       return pi * r_star * overlap;  // physics.md §3, EDEM V2 (inferred)
     case CohesionArea::sjkr:
       return 2.0 * pi * r_star * overlap;  // physics.md §3, sjkr small-overlap limit
-    case CohesionArea::sjkr2:
-      return 4.0 * pi * r_star * overlap;  // physics.md §3, sjkr2
+    case CohesionArea::sjkr2:  // physics.md §3: 4π R* δ for pairs, 2π R δ for a wall
+      return (std::isinf(radius_2) ? 2.0 : 4.0) * pi * r_star * overlap;
     case CohesionArea::bridge_neck:
       break;
   }

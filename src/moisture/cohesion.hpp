@@ -13,7 +13,7 @@ namespace wetmix::moisture {
 enum class CohesionArea {
   edem_v2,     // A = π R* δ        (EDEM Linear Cohesion V2, inferred Hertz contact radius)
   sjkr,        // A = 2 π R* δ      (LIGGGHTS cohesion sjkr, small-overlap limit of the lens area)
-  sjkr2,       // A = 4 π R* δ      (LIGGGHTS cohesion sjkr2)
+  sjkr2,       // A = 4 π R* δ      (LIGGGHTS cohesion sjkr2; 2 π R δ against a wall)
   bridge_neck  // A = sqrt(2 π V R) (neck of a pendular bridge at contact, R of paper eq. 9;
                //                    toroidal small-angle geometry, docs/moisture.md §3)
 };
@@ -24,7 +24,8 @@ struct CohesionConvention {
   double reference_gap = 0.0;      // full surface gap (m) where F_bridge is taken; 0 = contact
 };
 
-// R* = R1 R2 / (R1 + R2) (paper eq. 4).
+// R* = R1 R2 / (R1 + R2) (paper eq. 4); radius_2 = +infinity (a flat wall) gives R1, and then the
+// areas are the wall forms of physics.md §3 (V2: π R δ, sjkr and sjkr2: 2π R δ).
 double effective_radius(double radius_1, double radius_2);
 
 // A of the convention at overlap δ for a bridge of volume V (V only used by bridge_neck).

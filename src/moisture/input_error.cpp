@@ -30,4 +30,9 @@ void require_positive(double value, const char* key, bool allow_zero) {
     throw InputError(key, allow_zero ? "must be >= 0" : "must be > 0");
 }
 
+void require_radius(double radius, const char* key) {
+  if (std::isinf(radius) && radius > 0.0) return;
+  require_positive(radius, key);
+}
+
 }  // namespace wetmix::moisture

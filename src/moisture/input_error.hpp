@@ -27,4 +27,7 @@ void require(bool condition, const char* key, const char* what);
 // Throws unless value is finite and > 0 (or >= 0 when allow_zero).
 void require_positive(double value, const char* key, bool allow_zero = false);
 
+// Throws unless radius > 0; +infinity is accepted and stands for a flat wall.
+void require_radius(double radius, const char* key);
+
 }  // namespace wetmix::moisture

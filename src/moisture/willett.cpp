@@ -1,5 +1,6 @@
 #include "moisture/willett.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -16,7 +17,7 @@ double quadratic_in_angle(double c0, double c1, double c2, double angle) {
 void validate_bridge(double volume, double radius_1, double radius_2, const Liquid& liquid) {
   require_positive(volume, "bridge_volume");
   require_positive(radius_1, "radius_1");
-  require_positive(radius_2, "radius_2");
+  require_radius(radius_2, "radius_2");
   validate(liquid);
 }
 
@@ -52,7 +53,8 @@ bool willett_in_validated_range(double dimensionless_volume, double contact_angl
 
 double willett_radius(double radius_1, double radius_2) {
   require_positive(radius_1, "radius_1");
-  require_positive(radius_2, "radius_2");
+  require_radius(radius_2, "radius_2");
+  if (std::isinf(radius_2)) return 2.0 * radius_1;           // flat wall: the R2 -> infinity limit
   return 2.0 * radius_1 * radius_2 / (radius_1 + radius_2);  // paper eq. 9
 }
 

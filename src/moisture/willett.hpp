@@ -23,6 +23,7 @@ WillettCoefficients willett_coefficients(double dimensionless_volume, double con
 bool willett_in_validated_range(double dimensionless_volume, double contact_angle);
 
 // The bridge radius of paper eq. 9: 1/R = (1/R1 + 1/R2)/2, i.e. R = 2 R1 R2 / (R1 + R2).
+// radius_2 = +infinity (a flat wall) gives 2 R1; the Willett functions below accept it too.
 double willett_radius(double radius_1, double radius_2);
 
 // F* of paper eq. 7 at S+ (paper eq. 8); S+ <= 0 (contact or overlap) gives the contact value

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "moisture/input_error.hpp"
@@ -39,6 +40,17 @@ TEST(Cohesion, AreaConventionsAreOneTwoFourTimesPiRStarDelta) {
               1e-20);
   EXPECT_NEAR(wm::cohesion_contact_area(wm::CohesionArea::sjkr2, 0.006, 0.0025, delta, 0), 4 * v2,
               1e-20);
+}
+
+TEST(Cohesion, WallAreasOfPhysicsMd3) {
+  const double r = 0.0025, delta = 1e-6, wall = std::numeric_limits<double>::infinity();
+  const double pi = std::numbers::pi;
+  EXPECT_NEAR(wm::cohesion_contact_area(wm::CohesionArea::edem_v2, r, wall, delta, 0),
+              pi * r * delta, 1e-20);
+  EXPECT_NEAR(wm::cohesion_contact_area(wm::CohesionArea::sjkr, r, wall, delta, 0),
+              2 * pi * r * delta, 1e-20);
+  EXPECT_NEAR(wm::cohesion_contact_area(wm::CohesionArea::sjkr2, r, wall, delta, 0),
+              2 * pi * r * delta, 1e-20);
 }
 
 TEST(Cohesion, SjkrIsTheSmallOverlapLimitOfTheLensArea) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "moisture/input_error.hpp"
@@ -78,6 +79,16 @@ TEST(Willett, RuptureDistances) {
   EXPECT_NEAR(wm::lian_rupture_distance(volume, 0.5), 1.25 * 0.1 * kR, 1e-15);
   // Unlike spheres use R = 2 R1 R2 / (R1 + R2) (paper eq. 9): 6 mm and 2.5 mm give 60/17 mm.
   EXPECT_NEAR(wm::willett_radius(0.006, 0.0025), 0.06 / 17.0, 1e-15);
+}
+
+TEST(Willett, FlatWallIsTheLargeRadiusLimit) {
+  const double wall = std::numeric_limits<double>::infinity();
+  const double volume = 1e-3 * std::pow(kR, 3), gap = 0.01 * kR;
+  EXPECT_EQ(wm::willett_radius(kR, wall), 2 * kR);
+  const double wall_force = wm::willett_force(gap, volume, kR, wall, kWater);
+  EXPECT_NEAR(wall_force, wm::willett_force(gap, volume, kR, 1e9 * kR, kWater), 1e-6 * wall_force);
+  EXPECT_NEAR(wm::willett_rupture_distance(volume, kR, wall, 0.0),
+              wm::willett_rupture_distance(volume, kR, 1e9 * kR, 0.0), 1e-12 * kR);
 }
 
 TEST(Willett, ValidatedRange) {
