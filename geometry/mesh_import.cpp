@@ -3,6 +3,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
 
 #include "geometry/errors.hpp"
@@ -57,7 +58,9 @@ TriangleMesh load_mesh(const std::filesystem::path& path, const ImportOptions& o
   const aiScene* scene = importer.ReadFile(
       file, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_PreTransformVertices);
   if (scene == nullptr) {
-    throw MeshError(file, std::string("cannot read mesh: ") + importer.GetErrorString());
+    std::string reason = importer.GetErrorString();
+    std::replace(reason.begin(), reason.end(), '\n', ' ');  // messages are one line
+    throw MeshError(file, "cannot read mesh: " + reason);
   }
   const Eigen::Affine3d to_metres = options.transform * Eigen::Scaling(scale);
   std::vector<Eigen::Vector3d> vertices;
