@@ -50,6 +50,9 @@ double cohesion_energy_density(const WetGrain& a, const WetGrain& b, const Liqui
   if (convention.area != CohesionArea::bridge_neck)
     require_positive(convention.reference_overlap, "reference_overlap");
   if (volume == 0.0) return 0.0;  // dry pair: no bridge, no cohesion
+  require(convention.reference_gap <
+              capillary_rupture_distance(volume, a.radius, b.radius, liquid, model),
+          "reference_gap", "is at or beyond the bridge's rupture distance");
   const double force =
       capillary_force(convention.reference_gap, volume, a.radius, b.radius, liquid, model);
   const double area = cohesion_contact_area(convention.area, a.radius, b.radius,

@@ -36,7 +36,8 @@ double cohesion_contact_area(CohesionArea area, double radius_1, double radius_2
 double cohesion_energy_density(double force, double area);
 
 // k for the pair (a, b): V from bridge_volume(), F = capillary_force(reference_gap, V, ...) and
-// A = cohesion_contact_area(convention.area, ..., reference_overlap, V). Dry pairs give 0.
+// A = cohesion_contact_area(convention.area, ..., reference_overlap, V). Dry pairs give 0; a
+// reference gap at or beyond the model's rupture distance throws.
 double cohesion_energy_density(const WetGrain& a, const WetGrain& b, const Liquid& liquid,
                                const CapillaryModel& model, const CohesionConvention& convention);
 

@@ -111,4 +111,6 @@ TEST(Cohesion, DryPairHasNoCohesionAndBadConventionThrows) {
   EXPECT_EQ(wm::cohesion_energy_density(dry, dry, {}, {}, convention), 0.0);
   const wm::CohesionConvention no_overlap{wm::CohesionArea::edem_v2, 0.0, 0.0};
   EXPECT_THROW(wm::cohesion_energy_density(kPebble, kPebble, {}, {}, no_overlap), wm::InputError);
+  const wm::CohesionConvention broken{wm::CohesionArea::edem_v2, 1e-7, 0.01};  // 1 cm gap
+  EXPECT_THROW(wm::cohesion_energy_density(kPebble, kPebble, {}, {}, broken), wm::InputError);
 }
