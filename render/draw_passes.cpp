@@ -75,7 +75,7 @@ void DrawBuffers::draw_spheres(const Programs& programs, const SphereSet& sphere
   }
   gl_.UseProgram(programs.sphere);
   set_camera(gl_, programs.sphere, frame);
-  gl_.Uniform1f(gl_.GetUniformLocation(programs.sphere, "ambient"), kAmbient);
+  gl_.Uniform1f(gl_.GetUniformLocation(programs.sphere, "ambient"), kAmbientLight);
   gl_.BindVertexArray(sphere_vao_);
   gl_.BindBuffer(GL_ARRAY_BUFFER, instance_buffer_);
   gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
@@ -93,7 +93,7 @@ void DrawBuffers::draw_mesh(const Programs& programs, const MeshDraw& mesh,
   gl_.Uniform4fv(gl_.GetUniformLocation(programs.mesh, "cut_plane"), 1, frame.cut_plane.data());
   gl_.Uniform3fv(gl_.GetUniformLocation(programs.mesh, "colour"), 1, mesh.colour.data());
   gl_.Uniform1f(gl_.GetUniformLocation(programs.mesh, "opacity"), mesh.opacity);
-  gl_.Uniform1f(gl_.GetUniformLocation(programs.mesh, "ambient"), kAmbient);
+  gl_.Uniform1f(gl_.GetUniformLocation(programs.mesh, "ambient"), kAmbientLight);
   gl_.BindVertexArray(mesh_vao_);
   gl_.BindBuffer(GL_ARRAY_BUFFER, mesh_vertex_buffer_);
   gl_.BufferData(GL_ARRAY_BUFFER,

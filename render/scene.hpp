@@ -14,6 +14,11 @@
 
 namespace wetmix::render {
 
+// Lighting model (spheres and meshes): one point light at the eye, so a
+// surface facing the camera shows exactly its own colour:
+// shown = colour · (kAmbientLight + (1 − kAmbientLight)·|n·l|), l towards the eye.
+constexpr float kAmbientLight = 0.3f;
+
 struct SphereSet {
   std::vector<Eigen::Vector3f> centres;  // m, world frame
   std::vector<float> radii;              // m

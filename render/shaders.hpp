@@ -13,7 +13,4 @@ struct Programs {
 Programs build_programs(const GlApi& gl);
 void delete_programs(const GlApi& gl, const Programs& programs);
 
-// Ambient share of the headlight model: colour = base · (a + (1 − a)·|n·l|).
-constexpr float kAmbient = 0.3f;
-
 }  // namespace wetmix::render::detail
