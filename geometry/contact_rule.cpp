@@ -1,7 +1,7 @@
 // One surface, one contact. Steps (docs/geometry.md):
-//  (c) an edge/vertex candidate is dropped when a triangle at that edge/vertex
-//      has a strictly closer point: the centre is then not in the feature's
-//      Voronoi region and the contact belongs to that triangle;
+//  (c) an edge/vertex candidate is dropped when a triangle at that edge/vertex,
+//      or a face the point lies on, has a strictly closer point: the centre is
+//      then not in the feature's Voronoi region and the contact is that face's;
 //  (b) surviving candidates at the same point (same edge/vertex, or within the
 //      tolerance) are one contact;
 //  (d) triangles joined through smooth edges form one surface; per surface the
@@ -42,21 +42,40 @@ void index_by_triangle(RuleScratch& s) {
   std::sort(s.by_triangle.begin(), s.by_triangle.end());
 }
 
+bool closer_than(const Candidate& a, const Candidate& b, double tolerance) {
+  return a.contact.distance < b.contact.distance - tolerance;
+}
+
+// Rule (c) through the adjacency: a triangle at the edge/vertex is closer.
+bool hidden_by_neighbour(const SurfaceRule& rule, const RuleScratch& s, const Candidate& cand) {
+  const IncidenceLists& around =
+      cand.contact.feature == Feature::Edge ? rule.mesh.edge_triangles : rule.mesh.vertex_triangles;
+  for (const uint32_t* t = around.begin(cand.feature_id); t != around.end(cand.feature_id); ++t) {
+    const uint32_t j = candidate_of(s, *t);
+    if (j != UINT32_MAX && closer_than(s.candidates[j], cand, rule.tolerance)) return true;
+  }
+  return false;
+}
+
+// Rule (c) by position, for meshes whose pieces meet without sharing edges
+// (T-junctions, separately meshed parts): the point lies on a closer face.
+bool hidden_by_face(const SurfaceRule& rule, const RuleScratch& s, const Candidate& cand) {
+  for (const Candidate& face : s.candidates) {
+    if (face.contact.feature != Feature::Face || !closer_than(face, cand, rule.tolerance)) continue;
+    const Triangle& t = rule.mesh.triangles[face.contact.triangle];
+    const Eigen::Vector3d& p = cand.contact.point;
+    const TrianglePoint on = closest_point_on_triangle(
+        p, rule.mesh.vertices[t[0]], rule.mesh.vertices[t[1]], rule.mesh.vertices[t[2]]);
+    if ((on.point - p).norm() <= rule.tolerance) return true;
+  }
+  return false;
+}
+
 // Rule (c).
 void drop_hidden_features(const SurfaceRule& rule, RuleScratch& s) {
   for (Candidate& cand : s.candidates) {
-    const Feature kind = cand.contact.feature;
-    if (kind == Feature::Face) continue;
-    const IncidenceLists& around =
-        kind == Feature::Edge ? rule.mesh.edge_triangles : rule.mesh.vertex_triangles;
-    for (const uint32_t* t = around.begin(cand.feature_id); t != around.end(cand.feature_id); ++t) {
-      const uint32_t j = candidate_of(s, *t);
-      if (j != UINT32_MAX &&
-          s.candidates[j].contact.distance < cand.contact.distance - rule.tolerance) {
-        cand.alive = false;
-        break;
-      }
-    }
+    if (cand.contact.feature == Feature::Face) continue;
+    cand.alive = !hidden_by_neighbour(rule, s, cand) && !hidden_by_face(rule, s, cand);
   }
 }
 

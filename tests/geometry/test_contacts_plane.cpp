@@ -110,3 +110,21 @@ TEST(PlaneContact, NothingOutOfReachAndRimContactBesideThePlate) {
   EXPECT_NEAR(contacts[0].distance, 0.03, kExact);
   EXPECT_NEAR((contacts[0].normal - Vector3d::UnitX()).norm(), 0.0, kExact);
 }
+
+TEST(PlaneContact, NonConformingSeamStillGivesOneContact) {
+  // Left half: two triangles with the seam x = 0.5 as one edge. Right half: four
+  // triangles with a vertex at (0.5, 0.5) on that edge (a T-junction), so the
+  // halves share no edge and only the corner vertices are welded.
+  const std::vector<Vector3d> v{{0, 0, 0},     {0.5, 0, 0}, {0.5, 1, 0}, {0, 1, 0},
+                                {0.5, 0.5, 0}, {1, 0, 0},   {1, 1, 0}};
+  const std::vector<wg::Triangle> t{{0, 1, 2}, {0, 2, 3}, {1, 5, 4},
+                                    {5, 6, 4}, {6, 2, 4}, {1, 4, 2}};
+  const auto mesh = wg::make_mesh(v, t);
+  ASSERT_EQ(mesh.triangles.size(), 5u);  // {1, 4, 2} is collinear and dropped
+  const wg::MeshScene scene(mesh);
+  for (const Vector3d& c :
+       {Vector3d(0.45, 0.3, 0.02), Vector3d(0.55, 0.3, 0.02), Vector3d(0.5, 0.3, 0.02),
+        Vector3d(0.5, 0.5, 0.02), Vector3d(0.49, 0.52, 0.01)}) {
+    expect_single_plane_contact(scene, c, 0.1);
+  }
+}
