@@ -44,6 +44,8 @@ Camera camera_preset(std::string_view name, const Eigen::AlignedBox3d& bounds) {
 
 Eigen::Matrix4d view_matrix(const Camera& camera) {
   // gluLookAt: rows are the camera axes (right, up, back) in world coordinates.
+  if (!((camera.eye - camera.target).norm() > 0))
+    throw RenderError("camera.eye", "eye and target coincide");
   const Eigen::Vector3d back = (camera.eye - camera.target).normalized();
   const Eigen::Vector3d right = camera.up.cross(back).normalized();
   const Eigen::Vector3d true_up = back.cross(right);
@@ -59,6 +61,8 @@ Eigen::Matrix4d view_matrix(const Camera& camera) {
 
 Eigen::Matrix4d projection_matrix(const Camera& camera, double aspect, double near_m,
                                   double far_m) {
+  if (!(camera.fov_y_deg > 0 && camera.fov_y_deg < 180))
+    throw RenderError("camera.fov_y_deg", "must be in (0, 180)");
   // gluPerspective: f = cot(fov_y / 2); z maps [-near, -far] to NDC [-1, 1].
   const double f = 1.0 / std::tan(0.5 * degrees_to_radians(camera.fov_y_deg));
   Eigen::Matrix4d projection = Eigen::Matrix4d::Zero();

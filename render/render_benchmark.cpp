@@ -73,7 +73,7 @@ Scene drum_scene(int sphere_count, int drum_triangles, uint32_t seed) {
     scene.spheres.colours.push_back(colour_of(scene.legend->map, speed(random), 0.0, kTopSpeed));
   }
   scene.meshes.push_back(drum_mesh(kDrumRadius, kDrumLength, drum_triangles));
-  scene.cut_plane = Eigen::Vector4d(0, -1, 0, -0.2);  // opens the front end: y < −0.2 m
+  scene.cut_plane = Eigen::Vector4d(0, -1, 0, -0.24);  // opens the front end: y < −0.24 m
   scene.caption = time_stamp(2.5);
   scene.scale_bar_m = 0.1;
   return scene;

@@ -108,3 +108,25 @@ TEST(RenderProjection, SphereShowsTheLightingModelColour) {
 
 }  // namespace
 }  // namespace wetmix::render::test
+
+namespace wetmix::render::test {
+namespace {
+// Multisampling blends the pixels that straddle the silhouette; without it every
+// pixel is either background (green 255) or sphere (green ≤ 0.2·255).
+int blended_pixels(int msaa_samples) {
+  OffscreenRenderer renderer(kWidth, kHeight, msaa_samples);
+  const Image image = renderer.render(one_sphere({0.1, 0, 0.05}, 0.2f), axis_camera());
+  int blended = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      blended += image.pixel(x, y)[1] > 60 && image.pixel(x, y)[1] < 250;
+  return blended;
+}
+
+TEST(RenderProjection, MultisamplingSmoothsTheSilhouette) {
+  EXPECT_EQ(blended_pixels(1), 0);
+  EXPECT_EQ(OffscreenRenderer(8, 8, 4).msaa_samples(), 4);  // llvmpipe offers 4 and more
+  EXPECT_GT(blended_pixels(4), 100);  // most of the ≈ 240 silhouette pixels
+}
+}  // namespace
+}  // namespace wetmix::render::test
