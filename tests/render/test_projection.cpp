@@ -126,7 +126,43 @@ int blended_pixels(int msaa_samples) {
 TEST(RenderProjection, MultisamplingSmoothsTheSilhouette) {
   EXPECT_EQ(blended_pixels(1), 0);
   EXPECT_EQ(OffscreenRenderer(8, 8, 4).msaa_samples(), 4);  // llvmpipe offers 4 and more
-  EXPECT_GT(blended_pixels(4), 100);  // most of the ≈ 240 silhouette pixels
+  EXPECT_GT(blended_pixels(4), 100);                        // most of the ≈ 240 silhouette pixels
+}
+}  // namespace
+}  // namespace wetmix::render::test
+
+namespace wetmix::render::test {
+namespace {
+// A wall through the sphere at y = −0.1 (in front of the centre): only the cap
+// in front of the wall shows, bounded by the circle of radius √(r² − 0.1²) in
+// the wall, which projects to a circle of tan = 0.1732/1.9. Between that circle
+// and the sphere's own silhouette the wall must win: impostor depth is exact.
+TEST(RenderProjection, SpherePiercingAWallShowsOnlyTheCapInFront) {
+  const Camera camera = axis_camera();
+  Scene scene = one_sphere({0, 0, 0}, 0.2f);
+  MeshDraw wall;
+  wall.vertices = {{-1, -0.1f, -1}, {1, -0.1f, -1}, {1, -0.1f, 1}, {-1, -0.1f, 1}};
+  wall.triangles = {{0, 1, 2}, {0, 2, 3}};
+  wall.colour = {0.2f, 0.3f, 0.9f};
+  scene.meshes.push_back(wall);
+  OffscreenRenderer renderer(kWidth, kHeight);
+  const Image image = renderer.render(scene, camera);
+  const double tan_half_fov = std::tan(0.5 * camera.fov_y_deg * std::numbers::pi / 180.0);
+  const double to_px = 0.5 * kHeight / tan_half_fov;
+  const double cap_px = std::sqrt(0.2 * 0.2 - 0.1 * 0.1) / 1.9 * to_px;
+  const double silhouette_px = 0.2 / std::sqrt(2.0 * 2.0 - 0.2 * 0.2) * to_px;
+  ASSERT_GT(silhouette_px - cap_px, 3.0);  // a band of wall pixels to look at
+  int wrong = 0, band = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const double r = std::hypot(x + 0.5 - 0.5 * kWidth, y + 0.5 - 0.5 * kHeight);
+      const uint8_t* p = image.pixel(x, y);
+      const bool reddish = p[0] > p[2], bluish = p[2] > p[0];
+      if (r < cap_px - 1) wrong += !reddish;
+      if (r > cap_px + 1) wrong += !bluish, band += r < silhouette_px;
+    }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(band, 300);
 }
 }  // namespace
 }  // namespace wetmix::render::test
