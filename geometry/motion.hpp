@@ -17,6 +17,10 @@ struct Pose {
   Eigen::Vector3d apply(const Eigen::Vector3d& x_body) const {
     return rotation * x_body + translation;
   }
+  // x_body = R^T (x_world - t), for querying a body-frame MeshScene.
+  Eigen::Vector3d to_body(const Eigen::Vector3d& x_world) const {
+    return rotation.transpose() * (x_world - translation);
+  }
 };
 
 // Rigid velocity field in the world frame: v(p) = linear_at_origin + angular x p.

@@ -129,6 +129,8 @@ TEST(Motion, TwistOfACompositionMatchesFiniteDifferences) {
   const wg::Pose p = m.pose(2.2);
   EXPECT_NEAR((p.rotation.transpose() * p.rotation - Matrix3d::Identity()).norm(), 0, kExact);
   EXPECT_NEAR(p.rotation.determinant(), 1.0, kExact);
+  const Vector3d x(0.7, -0.3, 0.2);
+  EXPECT_NEAR((p.to_body(p.apply(x)) - x).norm(), 0, kExact);
 }
 
 TEST(Motion, StaticAndBadParameters) {
