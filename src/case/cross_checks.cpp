@@ -21,7 +21,7 @@ void check_unique(const CaseSpec& spec,
     auto [it, inserted] = first_line.emplace(name, line);
     if (!inserted) {
       throw spec.error_at(
-          line, key + ".name",
+          line, fmt::format("{}[{}].name", key, name),
           fmt::format("duplicate name \"{}\" (first used at line {})", name, it->second));
     }
   }

@@ -23,7 +23,14 @@ std::string default_case_name(const std::filesystem::path& file) {
   return stem == "case" && !folder.empty() ? folder : stem;
 }
 
+// Top-level keys, checked before the sections so that a misspelt section is named as such.
+const std::vector<std::string> kTopLevelKeys{
+    "name",   "description", "simulation", "materials", "interactions", "model",   "walls",
+    "bodies", "fill",        "particles",  "output",    "render",       "analysis"};
+
 void read_sections(TableReader& root, CaseSpec& spec) {
+  for (const std::string& key : kTopLevelKeys) root.take(key);
+  root.reject_unknown();
   spec.name = read_name(root, default_case_name(spec.source_file));
   spec.description = root.text("description", "");
   read_simulation(root, spec);
@@ -38,7 +45,6 @@ void read_sections(TableReader& root, CaseSpec& spec) {
   read_render(root, spec);
   read_analyses(root, spec);
   cross_check(root, spec);
-  root.reject_unknown();
 }
 
 CaseSpec build_spec(toml::table root, const std::filesystem::path& file,
@@ -54,7 +60,10 @@ CaseSpec build_spec(toml::table root, const std::filesystem::path& file,
   reader.relocate({});  // the root is "the file", not its first line
   read_sections(reader, spec);
   spec.case_text = serialise(root);
-  normal.erase("description");  // prose: it does not change a run
+  // Where a run is called and written does not change it: the fingerprint leaves them out.
+  normal.erase("name");
+  normal.erase("description");
+  normal.get_as<toml::table>("output")->erase("directory");
   spec.normalised_text = serialise(normal);
   spec.fingerprint_ = hex16(fnv1a64(spec.normalised_text));
   return spec;

@@ -86,7 +86,22 @@ std::optional<std::size_t> as_index(const std::string& segment) {
   return index;
 }
 
-bool entry_matches(const toml::table& entry, const std::string& segment, bool by_pair) {
+// The key that names entries of a top-level array when `name` is absent (fill: its material,
+// analysis: its type, as the readers default them).
+std::string_view default_name_key(const std::string& array_key) {
+  if (array_key == "fill") return "material";
+  if (array_key == "analysis") return "type";
+  return "name";
+}
+
+std::optional<std::string> entry_name(const toml::table& entry, const std::string& array_key) {
+  if (const auto* name = entry.get_as<std::string>("name")) return name->get();
+  if (const auto* name = entry.get_as<std::string>(default_name_key(array_key))) return name->get();
+  return std::nullopt;
+}
+
+bool entry_matches(const toml::table& entry, const std::string& segment, bool by_pair,
+                   const std::string& array_key) {
   if (by_pair) {
     const auto* pair = entry.get_as<toml::array>("materials");
     if (pair == nullptr || pair->size() != 2) return false;
@@ -94,11 +109,10 @@ bool entry_matches(const toml::table& entry, const std::string& segment, bool by
     const auto b = (*pair)[1].value<std::string>();
     return a && b && (*a + "-" + *b == segment || *b + "-" + *a == segment);
   }
-  const auto name = entry.get_as<std::string>("name");
-  return name != nullptr && name->get() == segment;
+  return entry_name(entry, array_key) == segment;
 }
 
-std::string entry_names(const toml::array& array, bool by_pair) {
+std::string entry_names(const toml::array& array, bool by_pair, const std::string& array_key) {
   std::vector<std::string> names;
   for (const auto& item : array) {
     const auto* entry = item.as_table();
@@ -109,8 +123,8 @@ std::string entry_names(const toml::array& array, bool by_pair) {
         names.push_back((*pair)[0].value_or(std::string("?")) + "-" +
                         (*pair)[1].value_or(std::string("?")));
       }
-    } else if (const auto name = entry->get_as<std::string>("name")) {
-      names.push_back(name->get());
+    } else if (const auto name = entry_name(*entry, array_key)) {
+      names.push_back(*name);
     }
   }
   return names.empty() ? "none" : join_names(names);
@@ -130,10 +144,10 @@ std::size_t find_entry(toml::array& array, const Override& o, std::size_t i,
   const bool by_pair = i == 1 && o.segments[0] == "interactions";
   for (std::size_t k = 0; k < array.size(); ++k) {
     const auto* entry = array[k].as_table();
-    if (entry != nullptr && entry_matches(*entry, segment, by_pair)) return k;
+    if (entry != nullptr && entry_matches(*entry, segment, by_pair, o.segments[i - 1])) return k;
   }
   error.fail(fmt::format("no {} entry named \"{}\" (entries: {})", o.segments[i - 1], segment,
-                         entry_names(array, by_pair)));
+                         entry_names(array, by_pair, o.segments[i - 1])));
 }
 
 void apply_one(toml::table& root, const Override& o, const std::string& file) {
