@@ -26,21 +26,32 @@ void write_examples(const std::filesystem::path& directory) {
 }
 
 int run(int argc, char** argv) {
-  int frames = 5, samples = 4;
+  int frames = 5, samples = 4, spheres = 22000, triangles = 50000, width = 1280, height = 720;
   for (int i = 1; i < argc; ++i) {
     const std::string argument = argv[i];
-    if (argument == "--frames" && i + 1 < argc) {
+    const bool has_value = i + 1 < argc;
+    if (argument == "--frames" && has_value) {
       frames = std::atoi(argv[++i]);
-    } else if (argument == "--msaa" && i + 1 < argc) {
+    } else if (argument == "--msaa" && has_value) {
       samples = std::atoi(argv[++i]);
+    } else if (argument == "--spheres" && has_value) {
+      spheres = std::atoi(argv[++i]);
+    } else if (argument == "--triangles" && has_value) {
+      triangles = std::atoi(argv[++i]);
+    } else if (argument == "--size" && i + 2 < argc) {
+      width = std::atoi(argv[++i]);
+      height = std::atoi(argv[++i]);
     } else if (argument == "--examples" && i + 1 < argc) {
       write_examples(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: wetmix_render_bench [--frames N] [--msaa S] [--examples DIR]\n");
+      std::fprintf(stderr,
+                   "usage: wetmix_render_bench [--frames N] [--msaa S] [--spheres N] "
+                   "[--triangles N] [--size W H] [--examples DIR]\n");
       return 2;
     }
   }
-  const BenchmarkResult result = run_render_benchmark(1280, 720, 22000, 50000, frames, samples);
+  const BenchmarkResult result =
+      run_render_benchmark(width, height, spheres, triangles, frames, samples);
   std::printf(
       "render: %d spheres, %zu triangles, %dx%d, %d samples: %.3f s per frame (%d frames)\n",
       result.spheres, result.triangles, result.width, result.height, result.msaa_samples,

@@ -84,7 +84,8 @@ void OffscreenRenderer::State::draw(const Scene& scene, const detail::FrameUnifo
     if (mesh.opacity >= 1.0f) buffers->draw_mesh(programs, mesh, frame);
   buffers->draw_spheres(programs, scene.spheres, frame);
   if (!scene.lines_on_top) buffers->draw_lines(programs, scene, frame);
-  // Transparent meshes last, farthest first, without writing depth.
+  // Transparent meshes last, farthest first, without writing depth; blending is
+  // Porter & Duff (1984) "over": shown = α·source + (1 − α)·destination.
   std::vector<const MeshDraw*> transparent;
   for (const MeshDraw& mesh : scene.meshes)
     if (mesh.opacity < 1.0f) transparent.push_back(&mesh);

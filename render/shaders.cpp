@@ -6,9 +6,10 @@
 
 namespace wetmix::render::detail {
 namespace {
-// Sphere impostor: a square in the plane tangent to the sphere at its point
-// nearest the eye, just large enough to hold the silhouette cone (half-angle
-// asin(r/D)): half side = (D − r)·r / sqrt(D² − r²).
+// Ray-cast sphere impostors after Gumhold (2003) and Sigg et al. (2006), "GPU-based
+// ray-casting of quadratic surfaces". Here: a square in the plane tangent to the sphere at its
+// point nearest the eye, just large enough to hold the silhouette cone (half-angle asin(r/D)): half
+// side = (D − r)·r / sqrt(D² − r²).
 const char* kSphereVertex = R"(#version 450 core
 layout(location = 0) in vec2 corner;
 layout(location = 1) in vec4 centre_radius;
@@ -56,7 +57,7 @@ void main() {
   if (half_chord2 < 0.0) discard;
   vec3 hit = (along - sqrt(half_chord2)) * ray;
   vec3 normal = (hit - v_centre) / v_radius;
-  float lambert = max(dot(normal, -ray), 0.0);  // headlight: light comes from the eye
+  float lambert = max(dot(normal, -ray), 0.0);  // Lambert cosine law, light at the eye
   frag_colour = vec4(v_colour * (ambient + (1.0 - ambient) * lambert), 1.0);
   vec4 clip = projection * vec4(hit, 1.0);
   gl_FragDepth = 0.5 * clip.z / clip.w + 0.5;
@@ -79,8 +80,8 @@ void main() {
 }
 )";
 
-// Flat face normal from screen derivatives; two-sided so that the inside of a
-// drum is lit as well as the outside.
+// Flat face normal from screen derivatives; Lambert cosine law, two-sided so that
+// the inside of a drum is lit as well as the outside.
 const char* kMeshFragment = R"(#version 450 core
 in vec3 v_view_point;
 uniform vec3 colour;
