@@ -72,6 +72,9 @@ void Simulation::pair_forces() {
       k.lever_j = rb - 0.5 * k.overlap;
       k.relative_velocity = s.velocity[a] - s.velocity[b] -
                             (k.lever_i * s.omega[a] + k.lever_j * s.omega[b]).cross(k.normal);
+      k.damping_velocity =
+          s.velocity_predicted[a] - s.velocity_predicted[b] -
+          (k.lever_i * s.omega_predicted[a] + k.lever_j * s.omega_predicted[b]).cross(k.normal);
       k.omega_i = s.omega[a];
       k.omega_j = s.omega[b];
       k.radius_i = ra;
@@ -172,6 +175,9 @@ void Simulation::wall_forces() {
         const Vec3 contact = x - k.lever_i * k.normal;
         k.relative_velocity =
             s.velocity[i] - k.lever_i * s.omega[i].cross(k.normal) - wall.velocity_at(contact);
+        k.damping_velocity = s.velocity_predicted[i] -
+                             k.lever_i * s.omega_predicted[i].cross(k.normal) -
+                             wall.velocity_at(contact);
         k.omega_i = s.omega[i];
         k.omega_j = wall.angular_velocity();
         k.radius_i = radius;

@@ -11,6 +11,8 @@ std::uint32_t ParticleStore::add(const Vec3& x, double r, double density, std::i
   position.push_back(x);
   velocity.push_back(v);
   omega.push_back(w);
+  velocity_predicted.push_back(v);
+  omega_predicted.push_back(w);
   force.push_back(Vec3::Zero());
   torque.push_back(Vec3::Zero());
   rolling_torque.push_back(Vec3::Zero());
@@ -38,7 +40,8 @@ void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
   thread_local std::vector<double> td;
   thread_local std::vector<std::int32_t> ti;
   thread_local std::vector<std::uint32_t> tu;
-  for (auto* a : {&position, &velocity, &omega, &force, &torque, &rolling_torque})
+  for (auto* a : {&position, &velocity, &omega, &velocity_predicted, &omega_predicted, &force,
+                  &torque, &rolling_torque})
     permute(*a, order, tv);
   for (auto* a : {&rolling_resistance, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
     permute(*a, order, td);

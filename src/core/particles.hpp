@@ -12,6 +12,10 @@ using Vec3 = Eigen::Vector3d;
 
 struct ParticleStore {
   std::vector<Vec3> position, velocity, omega;
+  // Velocities predicted at the force time, v(t+dt) ≈ v(t+dt/2) + dt/2 a(t), for
+  // the dashpots: velocity Verlet otherwise damps with a half-step-old velocity,
+  // which shifts the restitution by ~1 % at 60 steps per contact.
+  std::vector<Vec3> velocity_predicted, omega_predicted;
   std::vector<Vec3> force, torque;
   std::vector<Vec3> rolling_torque;        // CDT rolling torques (guarded)
   std::vector<double> rolling_resistance;  // type A rolling torque magnitudes (against ω̂)

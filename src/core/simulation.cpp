@@ -153,9 +153,14 @@ void Simulation::kick(double h) {
 void Simulation::drift() {
   const std::size_t n = store_.size();
   const double dt = config_.dt;
+  const Vec3 g = config_.gravity;
   auto& s = store_;
 #pragma omp parallel for num_threads(config_.threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) s.position[i] += dt * s.velocity[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    s.position[i] += dt * s.velocity[i];
+    s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
+    s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
+  }
 }
 
 void Simulation::check_state() const {

@@ -15,7 +15,9 @@ using Vec3 = Eigen::Vector3d;
 struct ContactKinematics {
   Vec3 normal;             // unit, j → i
   double overlap;          // δn: > 0 touching, < 0 a gap of −δn
-  Vec3 relative_velocity;  // surface of i minus surface of j at the contact point
+  Vec3 relative_velocity;  // surface of i minus surface of j at the contact point,
+                           // mid-step (what the springs integrate over the step)
+  Vec3 damping_velocity;   // the same, predicted at the force time (for dashpots)
   Vec3 omega_i;            // angular velocity of i
   Vec3 omega_j;            // of j (a wall's angular velocity for walls)
   double radius_i;         // R_i
@@ -27,7 +29,7 @@ struct ContactKinematics {
   double dt;               // time step
   bool wall;
 
-  double normal_speed() const { return relative_velocity.dot(normal); }  // < 0 approaching
+  double normal_speed() const { return damping_velocity.dot(normal); }  // < 0 approaching
 };
 
 // What the effects of one contact add up to. Normal parts are scalars along

@@ -40,12 +40,13 @@ struct HertzMindlin : EffectBase {
   }
 
   // Ft = −St ξ − γt vt, St = 8 G* sqrt(R*δ) (paper eq. 2, Mindlin), γt = −2 sqrt(5/6) β
-  // sqrt(St m*); |Ft| ≤ μs Fn (Coulomb). ξ is turned into the current tangent plane
-  // keeping its length; in slip ξ is reset to the limit and no damping is added
-  // (LIGGGHTS tangential_model_history; physics.md §1).
+  // sqrt(St m*); |Ft| ≤ μs Fn (Coulomb) on spring + dashpot together. ξ is turned
+  // into the current tangent plane keeping its length (MUSEN); in slip ξ is reset
+  // so the spring alone holds the limit (physics.md §1).
   static void tangential(const ContactKinematics& k, const Params& p, State& s, ContactResult& r) {
     const Vec3& n = k.normal;
-    const Vec3 vt = k.relative_velocity - k.normal_speed() * n;
+    const Vec3 vt = k.relative_velocity - k.relative_velocity.dot(n) * n;  // spring increment
+    const Vec3 vt_now = k.damping_velocity - k.normal_speed() * n;         // dashpot
     const double old_len2 = s.spring.squaredNorm();
     s.spring -= s.spring.dot(n) * n;
     const double new_len2 = s.spring.squaredNorm();
@@ -55,14 +56,16 @@ struct HertzMindlin : EffectBase {
     const double st = 8.0 * p.g_star * r.contact_radius;
     const double fn = p.cap == CapForce::Contact ? r.normal_contact() : r.normal_elastic;
     const double limit = p.mu_s * std::max(fn, 0.0);
-    const Vec3 spring_force = -st * s.spring;
-    const double f2 = spring_force.squaredNorm();
+    const Vec3 trial = -st * s.spring - p.damping * std::sqrt(st * k.m_eff) * vt_now;
+    const double f2 = trial.squaredNorm();
     if (f2 > limit * limit) {
-      const double scale = f2 > 0.0 ? limit / std::sqrt(f2) : 0.0;
-      r.tangential += spring_force * scale;
-      s.spring *= scale;
+      // Sliding: the force sits on the Coulomb limit and the spring is reset to
+      // hold it (Chrono DEM-Engine; the cap covers spring and dashpot together).
+      const Vec3 ft = trial * (limit / std::sqrt(f2));
+      r.tangential += ft;
+      s.spring = -ft / st;
     } else {
-      r.tangential += spring_force - p.damping * std::sqrt(st * k.m_eff) * vt;
+      r.tangential += trial;
     }
   }
 
