@@ -39,42 +39,67 @@ struct CellKey {
 };
 struct CellHash {
   std::size_t operator()(const CellKey& k) const {
-    // Teschner et al. (2003), "Optimized spatial hashing for collision detection".
-    return static_cast<std::size_t>(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
+    // Teschner et al. (2003), "Optimized spatial hashing for collision
+    // detection", eq. 1; unsigned so the products wrap instead of overflowing.
+    return static_cast<std::size_t>(static_cast<uint64_t>(k.x) * 73856093u ^
+                                    static_cast<uint64_t>(k.y) * 19349663u ^
+                                    static_cast<uint64_t>(k.z) * 83492791u);
   }
+};
+
+// Uniform grid of welding cells. Keys are taken relative to the lower corner
+// of the bounding box, so they stay below diagonal / cell = 1e7 whatever the
+// coordinates.
+class WeldGrid {
+ public:
+  WeldGrid(const std::vector<Eigen::Vector3d>& vertices, double tolerance)
+      : vertices_(vertices), tolerance_(tolerance), cell_(tolerance > 0 ? tolerance : 1.0) {
+    for (const auto& p : vertices) box_.extend(p);
+    cells_.reserve(vertices.size());
+  }
+
+  // The first earlier vertex within the tolerance of vertex i, or i itself
+  // (which then becomes a representative).
+  uint32_t representative_of(uint32_t i) {
+    const CellKey k = key_of(vertices_[i]);
+    for (int64_t dx = -1; dx <= 1; ++dx) {
+      for (int64_t dy = -1; dy <= 1; ++dy) {
+        for (int64_t dz = -1; dz <= 1; ++dz) {
+          const uint32_t found = find_in(CellKey{k.x + dx, k.y + dy, k.z + dz}, vertices_[i]);
+          if (found != UINT32_MAX) return found;
+        }
+      }
+    }
+    cells_[k].push_back(i);
+    return i;
+  }
+
+ private:
+  CellKey key_of(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d q = (p - box_.min()) / cell_;
+    return CellKey{static_cast<int64_t>(q.x()), static_cast<int64_t>(q.y()),
+                   static_cast<int64_t>(q.z())};
+  }
+  uint32_t find_in(const CellKey& key, const Eigen::Vector3d& p) const {
+    const auto it = cells_.find(key);
+    if (it == cells_.end()) return UINT32_MAX;
+    for (uint32_t j : it->second) {
+      if ((vertices_[j] - p).norm() <= tolerance_) return j;
+    }
+    return UINT32_MAX;
+  }
+
+  const std::vector<Eigen::Vector3d>& vertices_;
+  double tolerance_, cell_;
+  Eigen::AlignedBox3d box_;
+  std::unordered_map<CellKey, std::vector<uint32_t>, CellHash> cells_;
 };
 
 // Maps every vertex to the first earlier vertex within `tolerance` (or itself).
 std::vector<uint32_t> weld_map(const std::vector<Eigen::Vector3d>& vertices, double tolerance) {
+  WeldGrid grid(vertices, tolerance);
   std::vector<uint32_t> representative(vertices.size());
-  const double cell = tolerance > 0 ? tolerance : 1.0;
-  auto key_of = [cell](const Eigen::Vector3d& p) {
-    return CellKey{static_cast<int64_t>(std::floor(p.x() / cell)),
-                   static_cast<int64_t>(std::floor(p.y() / cell)),
-                   static_cast<int64_t>(std::floor(p.z() / cell))};
-  };
-  std::unordered_map<CellKey, std::vector<uint32_t>, CellHash> grid;
-  grid.reserve(vertices.size());
-  for (uint32_t i = 0; i < vertices.size(); ++i) {
-    const CellKey k = key_of(vertices[i]);
-    uint32_t found = i;
-    for (int64_t dx = -1; dx <= 1 && found == i; ++dx) {
-      for (int64_t dy = -1; dy <= 1 && found == i; ++dy) {
-        for (int64_t dz = -1; dz <= 1 && found == i; ++dz) {
-          auto it = grid.find(CellKey{k.x + dx, k.y + dy, k.z + dz});
-          if (it == grid.end()) continue;
-          for (uint32_t j : it->second) {
-            if ((vertices[j] - vertices[i]).norm() <= tolerance) {
-              found = j;
-              break;
-            }
-          }
-        }
-      }
-    }
-    representative[i] = found;
-    if (found == i) grid[k].push_back(i);
-  }
+  for (uint32_t i = 0; i < vertices.size(); ++i) representative[i] = grid.representative_of(i);
   return representative;
 }
 

@@ -82,6 +82,18 @@ std::vector<uint8_t> classify_smooth_edges(const TriangleMesh& mesh, double cos_
   return smooth;
 }
 
+// A TriangleMesh assembled by hand may lack the adjacency the rule needs.
+void check_built_by_make_mesh(const TriangleMesh& mesh) {
+  const std::size_t n = mesh.triangles.size();
+  const bool consistent = n > 0 && mesh.face_normals.size() == n &&
+                          mesh.triangle_edges.size() == n &&
+                          mesh.edge_triangles.offsets.size() == mesh.edges.size() + 1 &&
+                          mesh.vertex_triangles.offsets.size() == mesh.vertices.size() + 1;
+  if (!consistent) {
+    throw MeshError(mesh.source, "mesh has no triangles or no adjacency (build it with make_mesh)");
+  }
+}
+
 }  // namespace
 
 MeshScene::MeshScene(TriangleMesh mesh, double flat_angle_deg) {
@@ -89,6 +101,7 @@ MeshScene::MeshScene(TriangleMesh mesh, double flat_angle_deg) {
     throw MeshError(mesh.source,
                     "flat_angle_deg must be in [0, 90), got " + std::to_string(flat_angle_deg));
   }
+  check_built_by_make_mesh(mesh);
   impl_ = std::make_unique<Impl>();
   Impl& s = *impl_;
   s.flat_angle_deg = flat_angle_deg;

@@ -94,3 +94,17 @@ TEST(MeshBuild, AdjacencyCountsOfABox) {
   for (std::size_t v = 0; v < 8; ++v) corners += box.vertex_triangles.count(v);
   EXPECT_EQ(corners, 36u);
 }
+
+TEST(MeshBuild, WeldsFarFromTheOrigin) {
+  // Grid keys are relative to the bounding box, so large offsets weld the same way.
+  const Vector3d far(3e7, -2e7, 1e7);
+  std::vector<Vector3d> v{far,
+                          far + Vector3d(1, 0, 0),
+                          far + Vector3d(0, 1, 0),
+                          far + Vector3d(1, 0, 0),
+                          far + Vector3d(1, 1, 0),
+                          far + Vector3d(0, 1, 0)};
+  const auto m = wg::make_mesh(v, {{0, 1, 2}, {3, 4, 5}});
+  EXPECT_EQ(m.vertices.size(), 4u);
+  EXPECT_TRUE(m.is_manifold());
+}

@@ -62,3 +62,11 @@ TEST(PointInMesh, BoundsAreTheVertexBox) {
   EXPECT_NEAR((cyl.bounds().min() - Vector3d(-0.3, -0.3, -0.1)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((cyl.bounds().max() - Vector3d(0.3, 0.3, 0.5)).norm(), 0.0, 1e-15);
 }
+
+TEST(PointInMesh, SceneRejectsAMeshWithoutAdjacency) {
+  wg::TriangleMesh raw;
+  raw.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  raw.triangles = {{0, 1, 2}};
+  EXPECT_THROW(wg::MeshScene{raw}, wg::MeshError);
+  EXPECT_THROW(wg::MeshScene(wg::make_box({0, 0, 0}, {1, 1, 1}), 90.0), wg::MeshError);
+}
