@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include "case_test_support.hpp"
@@ -137,6 +139,27 @@ TEST(GoodCase, CaseFolderNamesACaseToml) {
   EXPECT_EQ(spec.name.value, "repose_sand");
   EXPECT_EQ(spec.output.directory.value, "out/repose_sand");
   EXPECT_DOUBLE_EQ(spec.simulation.skin.value, 0.003);
+}
+
+}  // namespace
+}  // namespace wetmix::casefile
+
+namespace wetmix::casefile {
+namespace {
+
+// The complete example of docs/case-format.md is a valid case (its mesh replaced by tetra.stl).
+TEST(GoodCase, DocumentedExampleIsValid) {
+  std::ifstream in(std::filesystem::path(WETMIX_SOURCE_DIR) / "docs" / "case-format.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto heading = doc.find("## A complete example");
+  ASSERT_NE(heading, std::string::npos);
+  const auto begin = doc.find("```toml\n", heading) + 8;
+  std::string example = doc.substr(begin, doc.find("```", begin) - begin);
+  example.replace(example.find("drum.stl"), 8, "tetra.stl");
+  const CaseSpec spec = parse_case(example, test::data_file("example.toml"));
+  EXPECT_NO_THROW(validate_effects(spec, test::test_schema()));
+  EXPECT_EQ(spec.fills.size(), 2u);
+  EXPECT_DOUBLE_EQ(spec.output.every->value, 0.02);
 }
 
 }  // namespace
