@@ -54,7 +54,7 @@ DrawBuffers::DrawBuffers(const GlApi& gl) : gl_(gl) {
   check_gl(gl_, "creating vertex buffers");
 }
 
-DrawBuffers::~DrawBuffers() {
+void DrawBuffers::delete_gl_objects() {
   const GLuint arrays[] = {sphere_vao_, mesh_vao_, line_vao_};
   const GLuint buffers[] = {corner_buffer_, instance_buffer_, mesh_vertex_buffer_,
                             mesh_index_buffer_, line_buffer_};

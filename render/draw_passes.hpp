@@ -14,11 +14,12 @@ struct FrameUniforms {
   Eigen::Vector2f viewport;   // pixels
 };
 
-// Vertex arrays and buffers reused from frame to frame.
+// Vertex arrays and buffers reused from frame to frame. The owner calls
+// delete_gl_objects() while the context is current (a destructor cannot know).
 class DrawBuffers {
  public:
   explicit DrawBuffers(const GlApi& gl);
-  ~DrawBuffers();
+  void delete_gl_objects();
   DrawBuffers(const DrawBuffers&) = delete;
   DrawBuffers& operator=(const DrawBuffers&) = delete;
 

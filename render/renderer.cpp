@@ -38,7 +38,12 @@ OffscreenRenderer::State::State(int width_px, int height_px, int requested_sampl
 }
 
 OffscreenRenderer::State::~State() {
-  buffers.reset();
+  try {
+    context.make_current();  // another renderer may be current on this thread
+  } catch (const RenderError&) {
+    return;  // cannot bind the context: its objects go with it when it is destroyed
+  }
+  buffers->delete_gl_objects();
   gl.DeleteFramebuffers(1, &draw_framebuffer);
   gl.DeleteFramebuffers(1, &resolve_framebuffer);
   gl.DeleteRenderbuffers(3, renderbuffers);

@@ -42,6 +42,10 @@ void check_scene(const Scene& scene) {
   if (scene.cut_plane && scene.cut_plane->head<3>().norm() == 0)
     throw RenderError("cut_plane", "normal must not be zero");
   if (!(scene.line_width_px > 0)) throw RenderError("line_width_px", "must be positive");
+  if (scene.legend && !scene.legend->map.categorical && !(scene.legend->max > scene.legend->min))
+    throw RenderError("legend.max", "must be greater than legend.min");
+  if (scene.legend && scene.legend->map.stops.empty())
+    throw RenderError("legend.map", "colour map has no stops");
 }
 
 Eigen::AlignedBox3d scene_bounds(const Scene& scene) {

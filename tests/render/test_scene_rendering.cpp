@@ -2,6 +2,8 @@
 // determinism, each checked against what the definitions imply.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "pinhole.hpp"
 #include "render/figure_overlays.hpp"
 #include "render/render_benchmark.hpp"
@@ -156,6 +158,20 @@ TEST(RenderScene, SameSceneTwiceGivesIdenticalImages) {
   EXPECT_EQ(first.rgba, third.rgba);
 }
 
+TEST(RenderScene, RenderersOfDifferentSizesCanAlternateOnOneThread) {
+  Scene scene;
+  add_sphere(scene, {0, 0, 0}, 0.2f, kRed);
+  auto small = std::make_unique<OffscreenRenderer>(60, 40);
+  OffscreenRenderer large(kWidth, kHeight);
+  const Image small_first = small->render(scene, axis_camera());
+  const Image large_first = large.render(scene, axis_camera());
+  EXPECT_EQ(small->render(scene, axis_camera()).rgba, small_first.rgba);
+  small.reset();  // frees its GL objects in its own context, not in large's
+  EXPECT_EQ(large.render(scene, axis_camera()).rgba, large_first.rgba);
+  EXPECT_EQ(small_first.width, 60);
+  EXPECT_EQ(large_first.width, kWidth);
+}
+
 TEST(RenderScene, InconsistentInputIsRejectedWithItsKey) {
   OffscreenRenderer renderer(32, 32);
   Scene scene;
@@ -171,6 +187,9 @@ TEST(RenderScene, InconsistentInputIsRejectedWithItsKey) {
   bad_mesh.meshes.push_back(wall(0, 1, kBlue));
   bad_mesh.meshes[0].triangles.push_back({0, 1, 7});
   EXPECT_THROW(renderer.render(bad_mesh, axis_camera()), RenderError);
+  Scene bad_legend;
+  bad_legend.legend = Legend{"speed", 1, 1, colormap("sequential")};
+  EXPECT_THROW(renderer.render(bad_legend, axis_camera()), RenderError);
 }
 
 }  // namespace
