@@ -105,12 +105,11 @@ void draw_legend(Image& image, const Legend& legend) {
     const double value = legend.map.categorical ? legend.min + fraction : fraction;
     fill_rect(image, bar_x, bar_y + row, bar_width, 1, colour_of(legend.map, value));
   }
-  for (int i = 0; i < ticks; ++i) {
+  for (int i = 0; i < ticks; ++i) {  // labels only: a tick mark beside a number reads as "−"
     const double fraction = i / (ticks - 1.0);
     const int y = legend.map.categorical
                       ? bar_y + bar_height - (2 * i + 1) * bar_height / (2 * ticks)
                       : bar_y + static_cast<int>(std::lround((1 - fraction) * (bar_height - 1)));
-    fill_rect(image, bar_x + bar_width, y, margin / 4, std::max(1, scale / 2), kInk);
     draw_text(image, legend_tick_label(legend, fraction), bar_x + bar_width + margin / 2 + scale,
               y - text_height(scale) / 3, scale, kInk);
   }
