@@ -4,6 +4,7 @@ add_library(wetmix_case STATIC
   value.cpp
   range.cpp
   table_reader.cpp
+  table_values.cpp
   overrides.cpp
   parse_simulation.cpp
   parse_materials.cpp

@@ -16,11 +16,16 @@ std::string serialise(const toml::table& table) {
   return out.str();
 }
 
-// Default case name: the file's stem, or its folder's name for the usual "<case>/case.toml".
+// Default case name: the file's stem, or its folder's name for the usual "<case>/case.toml",
+// with the characters a name may not hold replaced by '_'.
 std::string default_case_name(const std::filesystem::path& file) {
   const std::string stem = file.stem().string();
   const std::string folder = file.parent_path().filename().string();
-  return stem == "case" && !folder.empty() ? folder : stem;
+  std::string name = stem == "case" && !folder.empty() ? folder : stem;
+  for (char& c : name) {
+    if (std::string_view(".=[] \t").find(c) != std::string_view::npos) c = '_';
+  }
+  return name.empty() ? "case" : name;
 }
 
 // Top-level keys, checked before the sections so that a misspelt section is named as such.

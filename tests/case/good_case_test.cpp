@@ -25,7 +25,10 @@ TEST(GoodCase, MinimalCaseGetsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(s.skin.value, 0.3 * 0.005);  // 0.3 × smallest diameter
   EXPECT_FALSE(s.domain.has_value());
   EXPECT_FALSE(s.settle.has_value());
+}
 
+TEST(GoodCase, MinimalCaseMaterialAndInteractionDefaults) {
+  const CaseSpec spec = load_case(test::data_file("minimal.toml"));
   const MaterialSpec& sand = spec.materials.at(0);
   EXPECT_DOUBLE_EQ(sand.moisture.value, 0.0);
   EXPECT_DOUBLE_EQ(sand.surface_tension.value, 0.0728);
@@ -39,7 +42,10 @@ TEST(GoodCase, MinimalCaseGetsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(ss.cohesion_energy_density.value.joule_per_m3, 0.0);
   EXPECT_TRUE(ss.extra.empty());
   EXPECT_EQ(spec.model.effects.value, std::vector<std::string>{"hertz_mindlin"});
+}
 
+TEST(GoodCase, MinimalCaseFillAndOutputDefaults) {
+  const CaseSpec spec = load_case(test::data_file("minimal.toml"));
   const FillSpec& fill = spec.fills.at(0);
   EXPECT_EQ(fill.name.value, "sand");  // defaults to the material
   EXPECT_EQ(fill.size.value.type, DistributionType::fixed);
@@ -84,7 +90,10 @@ TEST(GoodCase, FullCaseConvertsToSi) {
   EXPECT_TRUE(spec.interactions.at(0).cohesion_energy_density.value.from_moisture);
   EXPECT_DOUBLE_EQ(spec.interactions.at(1).extra.at("surface_tension").number(), 0.072);
   EXPECT_EQ(spec.model.options.at("rolling_friction").values.at("model").text, "epsd2");
+}
 
+TEST(GoodCase, FullCaseBodiesAndMotions) {
+  const CaseSpec spec = load_case(test::data_file("full.toml"), {}, test::test_schema());
   EXPECT_EQ(spec.walls.at(0).normal.value, Vec3(0.0, 0.0, 1.0));  // normalised
   const BodySpec& drum = spec.bodies.at(0);
   EXPECT_EQ(drum.mesh.value, test::data_file("tetra.stl"));
@@ -98,7 +107,10 @@ TEST(GoodCase, FullCaseConvertsToSi) {
   const MotionSpec& hinge = spec.bodies.at(1).motions.at(1);
   EXPECT_DOUBLE_EQ(hinge.stop.value, 1.3);
   EXPECT_DOUBLE_EQ(spec.bodies.at(1).flat_angle_deg.value, 1.0);
+}
 
+TEST(GoodCase, FullCaseParticlesOutputAndAnalyses) {
+  const CaseSpec spec = load_case(test::data_file("full.toml"), {}, test::test_schema());
   const SizeDistribution& normal = spec.fills.at(0).size.value;
   EXPECT_DOUBLE_EQ(normal.min, 0.005 - 3 * 0.0005);  // truncated at mean ± 3 sd
   EXPECT_DOUBLE_EQ(normal.max, 0.005 + 3 * 0.0005);
@@ -129,16 +141,21 @@ TEST(GoodCase, CaseTextRoundTripsToTheSameSpec) {
   EXPECT_EQ(again.case_text, spec.case_text);
 }
 
+constexpr std::string_view kOneParticleCase =
+    "[simulation]\nduration = 1.0\n[[materials]]\nname = \"s\"\ndensity = 1.0\n"
+    "shear_modulus = 1.0\npoisson_ratio = 0.2\n[[interactions]]\nmaterials = [\"s\", \"s\"]\n"
+    "restitution = 1.0\nstatic_friction = 0.0\n[[particles]]\nmaterial = \"s\"\n"
+    "diameter = 0.01\nposition = [0, 0, 0]\n";
+
 TEST(GoodCase, CaseFolderNamesACaseToml) {
-  const CaseSpec spec = parse_case(
-      "[simulation]\nduration = 1.0\n[[materials]]\nname = \"s\"\ndensity = 1.0\n"
-      "shear_modulus = 1.0\npoisson_ratio = 0.2\n[[interactions]]\nmaterials = [\"s\", \"s\"]\n"
-      "restitution = 1.0\nstatic_friction = 0.0\n[[particles]]\nmaterial = \"s\"\n"
-      "diameter = 0.01\nposition = [0, 0, 0]\n",
-      "cases/repose_sand/case.toml");
+  const CaseSpec spec = parse_case(kOneParticleCase, "cases/repose_sand/case.toml");
   EXPECT_EQ(spec.name.value, "repose_sand");
   EXPECT_EQ(spec.output.directory.value, "out/repose_sand");
   EXPECT_DOUBLE_EQ(spec.simulation.skin.value, 0.003);
+}
+
+TEST(GoodCase, DefaultNameIsUsableInSetPaths) {
+  EXPECT_EQ(parse_case(kOneParticleCase, "runs/v1.2 test.toml").name.value, "v1_2_test");
 }
 
 }  // namespace
