@@ -82,11 +82,16 @@ void fit_sectors(const AngleOfReposeOptions& options, AngleOfReposeResult& resul
   }
 }
 
-std::string format_mm(double metres) {
+std::string format_fixed(double value, int decimals) {
   std::ostringstream text;
-  text.precision(3);
-  text << metres * 1e3 << " mm";
+  text << std::fixed;
+  text.precision(decimals);
+  text << value;
   return text.str();
+}
+
+std::string format_mm(double metres) {
+  return format_fixed(metres * 1e3, 1) + " mm";
 }
 
 // Collects every reason the flank fit cannot stand for a repose angle, "; "-separated.
@@ -105,8 +110,8 @@ std::string unusable_reason(const AngleOfReposeOptions& o, const AngleOfReposeRe
         format_mm(min_drop) + ": the deposit is flat, no repose flank");
   }
   if (!(r.pooled_r_squared >= o.min_r_squared)) {
-    add("flank fit R² " + std::to_string(r.pooled_r_squared) + " below " +
-        std::to_string(o.min_r_squared));
+    add("flank fit R² " + format_fixed(r.pooled_r_squared, 2) + " below " +
+        format_fixed(o.min_r_squared, 2));
   }
   return reason;
 }

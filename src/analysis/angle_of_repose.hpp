@@ -38,9 +38,9 @@ struct AngleOfReposeOptions {
   double floor_z = 0.0;             // floor height [m]
   std::vector<int> materials;       // materials that form the heap; empty = all
   int min_particles_per_bin = 1;    // bins with fewer particles give no surface point
-  // A surface point this many mean diameters below the line through its two radial neighbours
-  // is a hole (its bin caught no surface grain, only one beneath) and stays out of the fits.
-  // 0 keeps every point.
+  // A surface point lower than both radial neighbours and this many mean diameters below the
+  // line through them is a hole (its bin caught no surface grain, only one beneath) and stays
+  // out of the fits. 0 keeps every point.
   double hole_depth_diameters = 0.5;
   double base_radius_quantile = 0.99;  // base radius holds this fraction of the particles
   HeapAxis axis = HeapAxis::centroid;

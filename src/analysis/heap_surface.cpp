@@ -127,7 +127,9 @@ int mark_holes(std::vector<SurfacePoint>& surface, double depth) {
     if (!(outer.r > inner.r)) continue;
     const double t = (point.r - inner.r) / (outer.r - inner.r);
     const double neighbour_line = inner.z + t * (outer.z - inner.z);
-    if (point.z < neighbour_line - depth) {
+    // A dip, not the foot of a step: lower than both neighbours, and deep.
+    const bool local_minimum = point.z < std::min(inner.z, outer.z);
+    if (local_minimum && point.z < neighbour_line - depth) {
       point.hole = true;
       ++holes;
     }

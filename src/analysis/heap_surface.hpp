@@ -40,9 +40,9 @@ std::vector<SurfacePoint> top_surface(const std::vector<HeapParticle>& heap, int
                                       double bin_width, double strip_width,
                                       int min_particles_per_bin);
 
-// Marks points lying more than `depth` below the straight line through their radial neighbours
-// in the same sector. `surface` must be ordered by sector, then r (as top_surface returns it).
-// Returns the number of holes.
+// Marks as holes the points lower than both radial neighbours in their sector and more than
+// `depth` below the straight line through those neighbours. `surface` must be ordered by sector,
+// then r (as top_surface returns it). Returns the number of holes.
 int mark_holes(std::vector<SurfacePoint>& surface, double depth);
 
 }  // namespace wetmix::analysis::detail

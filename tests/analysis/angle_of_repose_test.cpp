@@ -125,6 +125,28 @@ TEST(AngleOfRepose, PerfectAxisymmetricConeHasZeroSpread) {
   EXPECT_NEAR(result.pooled_r_squared, 1.0, 1e-12);
 }
 
+// One grain per sector and ring; the grain of sector 0 on one flank ring is sunk by 2 d, as
+// when a bin catches no surface grain.
+TEST(AngleOfRepose, SunkGrainIsAHoleAndLeavesTheFitExact) {
+  const double angle = 30.0, spacing = 1.3 * 2 * kSandRadius;
+  SphereSet cone = testing::ring_cone(kSandRadius, 0.1, angle, spacing, 16);
+  const int ring = 12, per_ring = 16;  // r = 12 · spacing ≈ 78 mm, inside the flank window
+  cone.positions[(ring - 1) * per_ring].z() -= 4 * kSandRadius;
+  const AngleOfReposeResult result = angle_of_repose(cone.arrays());
+  EXPECT_EQ(result.holes, 1);
+  EXPECT_NEAR(result.sectors[0].angle_deg, angle, 1e-9);
+  AngleOfReposeOptions keep_all;
+  keep_all.hole_depth_diameters = 0.0;
+  const AngleOfReposeResult unfiltered = angle_of_repose(cone.arrays(), keep_all);
+  EXPECT_EQ(unfiltered.holes, 0);
+  EXPECT_GT(std::abs(unfiltered.sectors[0].angle_deg - angle), 0.1);
+}
+
+TEST(AngleOfRepose, StepEdgeIsNotAHole) {
+  const SphereSet deposit = testing::flat_topped_deposit(kPebbleRadius, {0.135, 0.11});
+  EXPECT_EQ(angle_of_repose(deposit.arrays()).holes, 0);
+}
+
 TEST(AngleOfRepose, FewStrayGrainsDoNotMoveBaseRadiusOrAngle) {
   SphereSet cone = sand_cone(30.0, true);
   const AngleOfReposeResult clean = angle_of_repose(cone.arrays());
