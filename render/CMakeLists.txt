@@ -13,7 +13,8 @@ add_library(wetmix_render STATIC
   renderer.cpp
   render_benchmark.cpp
   scene_check.cpp
-  shaders.cpp)
+  shaders.cpp
+  sphere_set.cpp)
 target_include_directories(wetmix_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wetmix_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PNG::PNG
                       wetmix_warnings)

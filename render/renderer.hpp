@@ -6,8 +6,11 @@
 #include "render/camera.hpp"
 #include "render/colormap.hpp"
 #include "render/error.hpp"
+#include "render/figure_overlays.hpp"
 #include "render/image.hpp"
+#include "render/overlay.hpp"
 #include "render/scene.hpp"
+#include "render/sphere_set.hpp"
 
 namespace wetmix::render {
 

@@ -6,6 +6,7 @@
 #include "pinhole.hpp"
 #include "render/figure_overlays.hpp"
 #include "render/font.hpp"
+#include "render/sphere_set.hpp"
 
 namespace wetmix::render::test {
 namespace {
@@ -121,5 +122,22 @@ TEST(RenderCone, GeneratorsRiseAtTheAngleOfRepose) {
   EXPECT_THROW(repose_cone_lines(base, 0.1, 95.0), RenderError);
 }
 
+}  // namespace
+}  // namespace wetmix::render::test
+
+namespace wetmix::render::test {
+namespace {
+TEST(RenderSphereSet, ArraysBecomeColouredSpheres) {
+  const std::vector<Eigen::Vector3d> centres = {{0, 0, 0}, {0.1, 0.2, 0.3}};
+  const std::vector<double> radii = {0.0025, 0.006}, speeds = {0.0, 2.0};
+  const Colormap map = colormap("speed");
+  const SphereSet spheres = make_sphere_set(centres, radii, speeds, map, 0.0, 2.0);
+  ASSERT_EQ(spheres.centres.size(), 2u);
+  EXPECT_EQ(spheres.colours[0], map.stops.front());
+  EXPECT_EQ(spheres.colours[1], map.stops.back());
+  EXPECT_FLOAT_EQ(spheres.radii[1], 0.006f);
+  EXPECT_THROW(make_sphere_set(centres, {0.1}, speeds, map, 0, 2), RenderError);
+  EXPECT_EQ(frame_file_name(42), "frame_00042.png");
+}
 }  // namespace
 }  // namespace wetmix::render::test
