@@ -10,10 +10,12 @@ void read_normal_distribution(TableReader& d, SizeDistribution& out) {
   out.mean = d.number("mean", positive()).value;
   out.sd = d.number("sd", positive()).value;
   // Truncation at mean ± 3 sd unless given (99.7 % of an untruncated normal lies inside).
-  out.min = d.number("min", positive(),
-                     out.mean - 3.0 * out.sd > 0.0 ? std::optional(out.mean - 3.0 * out.sd)
-                                                   : std::nullopt)
-                .value;
+  const double three_sd_below = out.mean - 3.0 * out.sd;
+  if (!(three_sd_below > 0.0) && !d.has("min")) {
+    d.fail("min",
+           fmt::format("missing (required here: mean - 3 sd = {} m is not > 0)", three_sd_below));
+  }
+  out.min = d.number("min", positive(), three_sd_below).value;
   out.max = d.number("max", positive(), out.mean + 3.0 * out.sd).value;
   if (!(out.min < out.max)) d.fail("max", fmt::format("must exceed min ({} m)", out.min));
 }
