@@ -1,8 +1,11 @@
 #include "render/renderer.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "render/draw_passes.hpp"
 #include "render/osmesa_context.hpp"
@@ -16,6 +19,8 @@ struct OffscreenRenderer::State {
   ~State();
   void create_framebuffers();
   void draw(const Scene& scene, const detail::FrameUniforms& frame, const Eigen::Vector3d& eye);
+  void draw_transparent_meshes(const Scene& scene, const detail::FrameUniforms& frame,
+                               const Eigen::Vector3d& eye);
   Image read_back();
 
   int width, height, samples = 1;
@@ -89,25 +94,35 @@ void OffscreenRenderer::State::draw(const Scene& scene, const detail::FrameUnifo
     if (mesh.opacity >= 1.0f) buffers->draw_mesh(programs, mesh, frame);
   buffers->draw_spheres(programs, scene.spheres, frame);
   if (!scene.lines_on_top) buffers->draw_lines(programs, scene, frame);
-  // Transparent meshes last, farthest first, without writing depth; blending is
-  // Porter & Duff (1984) "over": shown = α·source + (1 − α)·destination.
-  std::vector<const MeshDraw*> transparent;
-  for (const MeshDraw& mesh : scene.meshes)
-    if (mesh.opacity < 1.0f) transparent.push_back(&mesh);
-  std::stable_sort(transparent.begin(), transparent.end(), [&](auto* a, auto* b) {
-    return (a->pose.template block<3, 1>(0, 3) - eye).squaredNorm() >
-           (b->pose.template block<3, 1>(0, 3) - eye).squaredNorm();
-  });
-  gl.Enable(GL_BLEND);
-  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  gl.DepthMask(GL_FALSE);
-  for (const MeshDraw* mesh : transparent) buffers->draw_mesh(programs, *mesh, frame);
-  gl.Disable(GL_BLEND);
-  gl.DepthMask(GL_TRUE);
+  draw_transparent_meshes(scene, frame, eye);
   if (scene.lines_on_top) {
     gl.Disable(GL_DEPTH_TEST);
     buffers->draw_lines(programs, scene, frame);
   }
+}
+
+// Farthest first by the centre of each mesh's bounds, without writing depth;
+// blending is Porter & Duff (1984) "over": shown = α·source + (1 − α)·destination.
+void OffscreenRenderer::State::draw_transparent_meshes(const Scene& scene,
+                                                       const detail::FrameUniforms& frame,
+                                                       const Eigen::Vector3d& eye) {
+  std::vector<std::pair<double, const MeshDraw*>> by_distance;
+  for (const MeshDraw& mesh : scene.meshes) {
+    if (mesh.opacity >= 1.0f || mesh.vertices.empty()) continue;
+    Eigen::AlignedBox3f body_box;
+    for (const Eigen::Vector3f& vertex : mesh.vertices) body_box.extend(vertex);
+    const Eigen::Vector3d centre =
+        (mesh.pose * body_box.center().cast<double>().homogeneous()).head<3>();
+    by_distance.emplace_back((centre - eye).squaredNorm(), &mesh);
+  }
+  std::stable_sort(by_distance.begin(), by_distance.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.DepthMask(GL_FALSE);
+  for (const auto& [distance, mesh] : by_distance) buffers->draw_mesh(programs, *mesh, frame);
+  gl.Disable(GL_BLEND);
+  gl.DepthMask(GL_TRUE);
 }
 
 Image OffscreenRenderer::State::read_back() {

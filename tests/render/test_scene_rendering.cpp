@@ -103,6 +103,18 @@ TEST(RenderScene, TransparentMeshBlendsByItsOpacity) {
   EXPECT_LE(max_difference(centre_bytes(image), bytes_of(expected)), 2);
 }
 
+TEST(RenderScene, TransparentMeshesCompositeFarthestFirst) {
+  OffscreenRenderer renderer(kWidth, kHeight);
+  Scene scene;  // listed near first: the renderer must reorder them
+  scene.meshes.push_back(wall(-1.0f, 2.0f, kRed, 0.5f));
+  scene.meshes.push_back(wall(-0.5f, 2.0f, kBlue, 0.5f));
+  const Image image = renderer.render(scene, axis_camera());
+  // "over" twice: near·α + (1 − α)·(far·α + (1 − α)·white).
+  const Eigen::Vector3f white = Eigen::Vector3f::Ones();
+  const Eigen::Vector3f expected = 0.5f * kRed + 0.5f * (0.5f * kBlue + 0.5f * white);
+  EXPECT_LE(max_difference(centre_bytes(image), bytes_of(expected)), 2);
+}
+
 TEST(RenderScene, LinesAreDrawnOnTopOrDepthTested) {
   OffscreenRenderer renderer(kWidth, kHeight);
   Scene scene;
