@@ -10,7 +10,8 @@ add_library(wetmix_geometry STATIC
   mesh_scene.cpp
   mesh_topology.cpp
   motion.cpp
-  point_in_mesh.cpp)
+  point_in_mesh.cpp
+  world_query.cpp)
 target_include_directories(wetmix_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wetmix_geometry PUBLIC Eigen3::Eigen PRIVATE assimp::assimp embree
                       wetmix_warnings)

@@ -126,3 +126,33 @@ TEST(BoxContact, FlatAngleDecidesWhetherACreaseIsOneSurface) {
   const auto smooth = contacts_at(wg::MeshScene(crease, 15.0), c, 0.05);
   EXPECT_NEAR(smooth[0].distance, std::min(c.z(), to_slope), kExact);
 }
+
+TEST(BladeContact, ZeroThicknessBladeOnAFloorSharesANonManifoldEdge) {
+  // Floor [-1, 1] x [0, 1] at z = 0 with an edge line at x = 0; a blade in the
+  // plane x = 0 standing on that line, 0.5 high. The foot edge has three triangles.
+  auto floor = wg::make_rectangle({-1, 0, 0}, {2, 0, 0}, {0, 1, 0}, 2, 1);
+  auto blade = wg::make_rectangle({0, 0, 0}, {0, 1, 0}, {0, 0, 0.5}, 1, 1);
+  std::vector<Vector3d> v = floor.vertices;
+  std::vector<wg::Triangle> t = floor.triangles;
+  for (auto tri : blade.triangles) {
+    for (auto& k : tri) k += static_cast<uint32_t>(floor.vertices.size());
+    t.push_back(tri);
+  }
+  v.insert(v.end(), blade.vertices.begin(), blade.vertices.end());
+  const wg::TriangleMesh mesh = wg::make_mesh(v, t);
+  EXPECT_FALSE(mesh.is_manifold());
+  const wg::MeshScene scene(mesh);
+  for (double side : {1.0, -1.0}) {
+    const auto cs = contacts_at(scene, {0.03 * side, 0.5, 0.04}, 0.1);
+    ASSERT_EQ(cs.size(), 2u) << "side " << side;
+    const auto* on_floor = find_normal(cs, Vector3d::UnitZ());
+    const auto* on_blade = find_normal(cs, side * Vector3d::UnitX());
+    ASSERT_TRUE(on_floor && on_blade);
+    EXPECT_NEAR(on_floor->distance, 0.04, kExact);
+    EXPECT_NEAR(on_blade->distance, 0.03, kExact);
+  }
+  const auto top = contacts_at(scene, {0.0, 0.5, 0.53}, 0.1);  // above the blade's free edge
+  ASSERT_EQ(top.size(), 1u);
+  EXPECT_EQ(top[0].feature, wg::Feature::Edge);
+  EXPECT_NEAR(top[0].distance, 0.03, kExact);
+}

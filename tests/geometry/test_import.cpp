@@ -44,6 +44,13 @@ std::vector<CornerSet> corner_sets(const wg::TriangleMesh& m) {
   return sets;
 }
 
+std::vector<std::array<double, 3>> sorted_vertices(const wg::TriangleMesh& m) {
+  std::vector<std::array<double, 3>> xyz;
+  for (const Vector3d& p : m.vertices) xyz.push_back({p.x(), p.y(), p.z()});
+  std::sort(xyz.begin(), xyz.end());
+  return xyz;
+}
+
 // A closed cylinder whose coordinates are exact floats (binary STL stores float32).
 wg::TriangleMesh float_exact_cylinder() {
   wg::TriangleMesh m = wg::make_cylinder(0.25, 0.0, 0.5, 12, true);
@@ -69,7 +76,7 @@ TEST(MeshImport, RoundTripThroughFourFormatsGivesTheSameMesh) {
     std::vector<std::string> warnings;
     const wg::TriangleMesh loaded = wg::load_mesh(file, {}, &warnings);
     EXPECT_TRUE(warnings.empty());
-    EXPECT_EQ(loaded.vertices.size(), original.vertices.size());
+    EXPECT_EQ(sorted_vertices(loaded), sorted_vertices(original));
     EXPECT_EQ(corner_sets(loaded), corner_sets(original));
     EXPECT_TRUE(loaded.is_closed());
     const wg::MeshScene scene(loaded);

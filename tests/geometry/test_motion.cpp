@@ -6,7 +6,10 @@
 #include <cmath>
 
 #include "geometry/errors.hpp"
+#include "geometry/mesh_generators.hpp"
+#include "geometry/mesh_scene.hpp"
 #include "geometry/motion.hpp"
+#include "geometry/world_query.hpp"
 
 namespace wg = wetmix::geometry;
 using Eigen::Matrix3d;
@@ -154,4 +157,20 @@ TEST(Motion, StaticAndBadParameters) {
   }
   EXPECT_THROW(m.add(wg::Translate{.start = 2.0, .stop = 1.0}), wg::MotionError);
   EXPECT_THROW(m.add(wg::Rotate{.angular_speed = 1.0, .ramp_up = -1.0}), wg::MotionError);
+}
+
+TEST(Motion, WorldQueryOfARotatedBox) {
+  // Unit cube turned 90 degrees about z around its centre and lifted by 2:
+  // the body face y = 0 (normal -y) faces +x in the world.
+  wg::MotionTimeline m;
+  m.add(wg::Rotate{.axis_point = {0.5, 0.5, 0}, .axis = {0, 0, 1}, .angular_speed = M_PI / 2});
+  m.add(wg::Translate{.velocity = {0, 0, 2}, .stop = 1.0});
+  const wg::MeshScene box(wg::make_box({0, 0, 0}, {1, 1, 1}));
+  const wg::Pose pose = m.pose(1.0);
+  std::vector<wg::SurfaceContact> cs;
+  wg::query_world(box, pose, {1.04, 0.3, 2.5}, 0.1, cs);
+  ASSERT_EQ(cs.size(), 1u);
+  EXPECT_NEAR(cs[0].distance, 0.04, kExact);
+  EXPECT_NEAR((cs[0].normal - Vector3d::UnitX()).norm(), 0, kExact);
+  EXPECT_NEAR((cs[0].point - Vector3d(1.0, 0.3, 2.5)).norm(), 0, kExact);
 }
