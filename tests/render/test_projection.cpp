@@ -125,7 +125,7 @@ int blended_pixels(int msaa_samples) {
 
 TEST(RenderProjection, MultisamplingSmoothsTheSilhouette) {
   EXPECT_EQ(blended_pixels(1), 0);
-  EXPECT_EQ(OffscreenRenderer(8, 8, 4).msaa_samples(), 4);  // llvmpipe offers 4 and more
+  EXPECT_EQ(OffscreenRenderer(8, 8, 4).msaa_samples(), 4);  // llvmpipe offers up to 4
   EXPECT_GT(blended_pixels(4), 100);                        // most of the ≈ 240 silhouette pixels
 }
 }  // namespace
