@@ -6,6 +6,7 @@ wetmix_test(geometry_tests
     test_contacts_plane.cpp
     test_contacts_box.cpp
     test_contacts_cylinder.cpp
+    test_contacts_invariants.cpp
     test_point_in_mesh.cpp
     test_motion.cpp
     test_threads.cpp
