@@ -97,6 +97,19 @@ Image decode(std::FILE* file, const std::string& path_text) {
   if (!ok) throw RenderError(path_text, 0, "png", state.message);
   return image;
 }
+
+// Encodes into `temporary`; returns an empty string or what went wrong.
+std::string write_temporary(const std::filesystem::path& temporary, const Image& image) {
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (file == nullptr) return "cannot open " + temporary.string();
+  PngErrorState state;
+  const bool encoded = encode(file, image, row_pointers(image), state);
+  const bool flushed = std::fflush(file) == 0;
+  const bool closed = std::fclose(file) == 0;
+  if (!encoded) return state.message;
+  if (!flushed || !closed) return "write failed on " + temporary.string();
+  return {};
+}
 }  // namespace
 
 void write_png(const std::filesystem::path& path, const Image& image) {
@@ -106,18 +119,16 @@ void write_png(const std::filesystem::path& path, const Image& image) {
     throw RenderError(path_text, 0, "image", "size does not match its pixel data");
   std::filesystem::path temporary = path;
   temporary += ".tmp";
-  {
-    FilePtr file(std::fopen(temporary.c_str(), "wb"));
-    if (!file) throw RenderError(path_text, 0, "png", "cannot open " + temporary.string());
-    PngErrorState state;
-    if (!encode(file.get(), image, row_pointers(image), state))
-      throw RenderError(path_text, 0, "png", state.message);
-    if (std::fflush(file.get()) != 0)
-      throw RenderError(path_text, 0, "png", "write failed on " + temporary.string());
-  }
+  std::string failure = write_temporary(temporary, image);
   std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw RenderError(path_text, 0, "png", "cannot rename: " + error.message());
+  if (failure.empty()) {
+    std::filesystem::rename(temporary, path, error);
+    if (error) failure = "cannot rename " + temporary.string() + ": " + error.message();
+  }
+  if (!failure.empty()) {
+    std::filesystem::remove(temporary, error);  // never leave a half-written file behind
+    throw RenderError(path_text, 0, "png", failure);
+  }
 }
 
 Image read_png(const std::filesystem::path& path) {

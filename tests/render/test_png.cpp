@@ -61,3 +61,18 @@ TEST(RenderPng, ImageWithWrongPixelCountIsNotWritten) {
 
 }  // namespace
 }  // namespace wetmix::render
+
+namespace wetmix::render {
+namespace {
+TEST(RenderPng, UnwritableDirectoryIsAnErrorAndLeavesNoFile) {
+  const auto path = scratch_dir("png_bad") / "no_such_dir" / "frame.png";
+  const Image image{2, 2, std::vector<uint8_t>(16, 255)};
+  EXPECT_THROW(write_png(path, image), RenderError);
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+TEST(RenderPng, ImpossibleRendererSizeIsRejected) {
+  EXPECT_THROW(OffscreenRenderer(0, 10), RenderError);
+}
+}  // namespace
+}  // namespace wetmix::render
