@@ -156,3 +156,16 @@ TEST(BladeContact, ZeroThicknessBladeOnAFloorSharesANonManifoldEdge) {
   EXPECT_EQ(top[0].feature, wg::Feature::Edge);
   EXPECT_NEAR(top[0].distance, 0.03, kExact);
 }
+
+TEST(BoxContact, CentreOfTheBoxReachesAllSixWalls) {
+  // Each wall's closest point is its centre, on the diagonal seam of its two triangles.
+  const auto cs = contacts_at(container(), {0.5, 0.5, 0.5}, 0.6);
+  ASSERT_EQ(cs.size(), 6u);
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {1.0, -1.0}) {
+      const auto* wall = find_normal(cs, sign * Vector3d::Unit(axis));
+      ASSERT_TRUE(wall);
+      EXPECT_NEAR(wall->distance, 0.5, kExact);
+    }
+  }
+}
