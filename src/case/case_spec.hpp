@@ -237,10 +237,12 @@ struct CaseSpec {
   OutputSpec output;
   RenderSpec render;
   std::vector<AnalysisSpec> analyses;
-  std::string case_text;        // the file after overrides, re-serialised as TOML
-  std::string normalised_text;  // every value with its default, canonical types, sorted keys
+  std::string case_text;  // the file after overrides, re-serialised as TOML
+  // Every value with its default, canonical types, sorted keys and the content hashes of the
+  // mesh and particle files; without name, description and output.directory.
+  std::string normalised_text;
 
-  // Hash of normalised_text and of the mesh and particle files' contents (16 hex digits).
+  // FNV-1a hash of normalised_text as 16 hex digits: the same for the same run.
   std::string fingerprint() const { return fingerprint_; }
   // Index into materials, or -1.
   int material_index(std::string_view material_name) const noexcept;
@@ -250,7 +252,7 @@ struct CaseSpec {
   // Sourced line, `key` a key path such as "materials[sand].density".
   InputError error_at(int line, const std::string& key, const std::string& message) const;
 
-  std::string fingerprint_;
+  std::string fingerprint_;  // set by load_case and parse_case
 };
 
 // Reads, overrides (--set PATH=VALUE, applied before validation) and validates a case file.
