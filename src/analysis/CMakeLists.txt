@@ -4,6 +4,8 @@ add_library(wetmix_analysis STATIC
   particle_arrays.cpp
   statistics.cpp
   grid_axis.cpp
+  option_reader.cpp
+  options_json.cpp
   heap_surface.cpp
   angle_of_repose.cpp
   angle_of_repose_json.cpp

@@ -19,7 +19,7 @@ void require(bool condition, const char* option, const std::string& message) {
   if (!condition) throw InputError(std::string("angle_of_repose.") + option, message);
 }
 
-void check_options(const AngleOfReposeOptions& o) {
+void check_ranges(const AngleOfReposeOptions& o) {
   require(o.sectors >= 1 && o.sectors <= 360, "sectors", "must be between 1 and 360");
   require(o.bin_width >= 0.0 && std::isfinite(o.bin_width), "bin_width",
           "must be ≥ 0 (0 = mean particle diameter)");
@@ -138,9 +138,13 @@ void measure_heap(const std::vector<detail::HeapParticle>& heap,
 
 }  // namespace
 
+void validate(const AngleOfReposeOptions& options) {
+  check_ranges(options);
+}
+
 AngleOfReposeResult angle_of_repose(const ParticleArrays& particles,
                                     const AngleOfReposeOptions& options) {
-  check_options(options);
+  validate(options);
   check_arrays(particles, {.radii = true, .materials = !options.materials.empty()},
                "angle_of_repose");
   AngleOfReposeResult result;

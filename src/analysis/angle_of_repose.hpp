@@ -92,6 +92,9 @@ struct AngleOfReposeResult {
   std::vector<SurfacePoint> surface;
 };
 
+// Throws InputError if an option is out of range (analyses call it first).
+void validate(const AngleOfReposeOptions& options);
+
 // Throws InputError (key "angle_of_repose.<option>") for invalid options or arrays.
 // Needs positions and radii; materials when options.materials is not empty.
 AngleOfReposeResult angle_of_repose(const ParticleArrays& particles,

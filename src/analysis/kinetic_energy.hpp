@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -13,6 +14,10 @@ struct MotionArrays {
   std::span<const Eigen::Vector3d> angular_velocities;  // [rad/s]
   std::span<const double> masses;                       // [kg]
   std::span<const double> radii;                        // [m]
+};
+
+struct KineticEnergyOptions {
+  std::optional<double> settle_threshold;  // [J per particle]; when set, summary says "settled"
 };
 
 struct KineticEnergy {

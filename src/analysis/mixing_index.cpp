@@ -17,7 +17,7 @@ void require(bool condition, const char* option, const std::string& message) {
   if (!condition) throw InputError(std::string("mixing_index.") + option, message);
 }
 
-void check_options(const MixingIndexOptions& o) {
+void check_ranges(const MixingIndexOptions& o) {
   require(o.region_min.allFinite() && o.region_max.allFinite() &&
               (o.region_max.array() > o.region_min.array()).all(),
           "region", "max must exceed min on every axis");
@@ -47,8 +47,12 @@ struct CellTally {
 
 }  // namespace
 
+void validate(const MixingIndexOptions& options) {
+  check_ranges(options);
+}
+
 MixingIndexResult mixing_index(const ParticleArrays& particles, const MixingIndexOptions& options) {
-  check_options(options);
+  validate(options);
   check_arrays(particles, {.materials = true, .masses = true}, "mixing_index");
   const GridAxis axes[3] = {cube_axis(options, 0), cube_axis(options, 1), cube_axis(options, 2)};
   MixingIndexResult result;

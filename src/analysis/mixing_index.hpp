@@ -31,6 +31,9 @@ struct MixingIndexResult {
   Eigen::Vector3i cells_per_axis = Eigen::Vector3i::Zero();
 };
 
+// Throws InputError if an option is out of range (analyses call it first).
+void validate(const MixingIndexOptions& options);
+
 // Throws InputError (key "mixing_index.<option>"). Needs positions, materials and masses.
 MixingIndexResult mixing_index(const ParticleArrays& particles, const MixingIndexOptions& options);
 

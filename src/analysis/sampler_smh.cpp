@@ -15,7 +15,7 @@ void require(bool condition, const char* option, const std::string& message) {
   if (!condition) throw InputError(std::string("sampler_smh.") + option, message);
 }
 
-void check_options(const SamplerOptions& o) {
+void check_ranges(const SamplerOptions& o) {
   require(o.origin.allFinite(), "origin", "must be finite");
   require(o.size.allFinite() && o.size.x() > 0.0 && o.size.y() > 0.0, "size",
           "both extents must be positive");
@@ -76,12 +76,16 @@ void deposit(const ParticleArrays& particles, const SamplerOptions& o, SamplerRe
 
 }  // namespace
 
+void validate(const SamplerOptions& options) {
+  check_ranges(options);
+}
+
 double sampler_edge(const SamplerOptions& options, int axis, int index) {
   return grid_axis(options, axis).edge(index);
 }
 
 SamplerResult sampler_smh(const ParticleArrays& particles, const SamplerOptions& options) {
-  check_options(options);
+  validate(options);
   check_arrays(particles, {.materials = true, .masses = true}, "sampler_smh");
   SamplerResult result;
   result.cells = empty_grid(options);

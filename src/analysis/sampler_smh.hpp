@@ -54,6 +54,9 @@ struct SamplerResult {
 // The grid border coordinate: axis 0 = x (index 0…nx), axis 1 = y (0…ny).
 double sampler_edge(const SamplerOptions& options, int axis, int index);
 
+// Throws InputError if an option is out of range (analyses call it first).
+void validate(const SamplerOptions& options);
+
 // Throws InputError (key "sampler_smh.<option>"). Needs positions, materials and masses.
 SamplerResult sampler_smh(const ParticleArrays& particles, const SamplerOptions& options);
 
