@@ -51,13 +51,14 @@ void validate(const MixingIndexOptions& options) {
   check_ranges(options);
 }
 
-MixingIndexResult mixing_index(const ParticleArrays& particles, const MixingIndexOptions& options) {
-  validate(options);
-  check_arrays(particles, {.materials = true, .masses = true}, "mixing_index");
-  const GridAxis axes[3] = {cube_axis(options, 0), cube_axis(options, 1), cube_axis(options, 2)};
-  MixingIndexResult result;
-  result.cells_per_axis = {axes[0].cells, axes[1].cells, axes[2].cells};
-  std::map<std::tuple<int, int, int>, CellTally> tallies;
+namespace {
+
+using Tallies = std::map<std::tuple<int, int, int>, CellTally>;
+
+// Counted particles per cube of the region; returns how many were in the region.
+int tally_cells(const ParticleArrays& particles, const MixingIndexOptions& options,
+                const GridAxis (&axes)[3], Tallies& tallies) {
+  int in_region = 0;
   for (std::size_t i = 0; i < particles.positions.size(); ++i) {
     const int material = particles.materials[i];
     if (!material_selected(options.counted_materials, material)) continue;
@@ -72,8 +73,21 @@ MixingIndexResult mixing_index(const ParticleArrays& particles, const MixingInde
     if (material_selected(options.pebble_materials, material)) {
       tally.pebble_mass += particles.masses[i];
     }
-    ++result.particles_in_region;
+    ++in_region;
   }
+  return in_region;
+}
+
+}  // namespace
+
+MixingIndexResult mixing_index(const ParticleArrays& particles, const MixingIndexOptions& options) {
+  validate(options);
+  check_arrays(particles, {.materials = true, .masses = true}, "mixing_index");
+  const GridAxis axes[3] = {cube_axis(options, 0), cube_axis(options, 1), cube_axis(options, 2)};
+  MixingIndexResult result;
+  result.cells_per_axis = {axes[0].cells, axes[1].cells, axes[2].cells};
+  Tallies tallies;
+  result.particles_in_region = tally_cells(particles, options, axes, tallies);
   std::vector<double> ratios;
   for (const auto& [key, tally] : tallies) {
     if (tally.particles < options.min_particles_per_cell || !(tally.total_mass > 0.0)) {
