@@ -34,7 +34,11 @@ OsmesaContext::OsmesaContext(int width, int height)
 }
 
 OsmesaContext::~OsmesaContext() {
-  if (handle_->context != nullptr) OSMesaDestroyContext(handle_->context);
+  if (handle_->context == nullptr) return;
+  // Unbind first: a context still current keeps a reference to its framebuffer.
+  if (OSMesaGetCurrentContext() == handle_->context)
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  OSMesaDestroyContext(handle_->context);
 }
 
 void OsmesaContext::make_current() {
