@@ -29,14 +29,29 @@ void draw_glyph(Image& image, const Glyph& glyph, int x, int y, int scale,
         fill_rect(image, x + column * scale, y + row * scale, scale, scale, colour);
 }
 
-std::string legend_tick_label(const Legend& legend, double fraction) {
+std::string legend_label(const Legend& legend, double fraction) {
   return format_number(legend.min + fraction * (legend.max - legend.min));
 }
 
-int tick_count(const Legend& legend) {
+// Five labels on a continuous bar; one per index (at most 12) on a categorical one.
+int label_count(const Legend& legend) {
   if (!legend.map.categorical) return 5;
   const long entries = std::lround(legend.max - legend.min) + 1;
   return static_cast<int>(std::clamp(entries, 2L, 12L));
+}
+
+struct BarBox {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+// Top row = max. A categorical bar is split into `blocks` equal blocks, one per index.
+void draw_colour_bar(Image& image, const Legend& legend, const BarBox& bar, int blocks) {
+  for (int row = 0; row < bar.height; ++row) {
+    const int from_bottom = bar.height - 1 - row;
+    const double value = legend.map.categorical ? legend.min + from_bottom * blocks / bar.height
+                                                : from_bottom / double(bar.height - 1);
+    fill_rect(image, bar.x, bar.y + row, bar.width, 1, colour_of(legend.map, value));
+  }
 }
 }  // namespace
 
@@ -84,33 +99,28 @@ void draw_caption(Image& image, std::string_view caption) {
 
 void draw_legend(Image& image, const Legend& legend) {
   const int scale = overlay_scale(image), margin = margin_of(scale);
-  const int ticks = tick_count(legend);
+  const int labels = label_count(legend);
   int label_width = 0;
-  for (int i = 0; i < ticks; ++i)
+  for (int i = 0; i < labels; ++i)
     label_width =
-        std::max(label_width, text_width(legend_tick_label(legend, i / (ticks - 1.0)), scale));
-  const int bar_width = 7 * scale, bar_height = image.height * 45 / 100;
-  const int bar_x = image.width - margin - label_width - margin / 2 - scale - bar_width;
-  const int bar_y = (image.height - bar_height) / 2;
+        std::max(label_width, text_width(legend_label(legend, i / (labels - 1.0)), scale));
+  BarBox bar;
+  bar.width = 7 * scale, bar.height = image.height * 45 / 100;
+  bar.x = image.width - margin - label_width - margin / 2 - scale - bar.width;
+  bar.y = (image.height - bar.height) / 2;
   const int title_width = text_width(legend.label, scale);
-  const int panel_x = std::min(bar_x, image.width - margin - title_width) - margin / 2;
-  const int title_y = bar_y - text_height(scale) - margin;
+  const int panel_x = std::min(bar.x, image.width - margin - title_width) - margin / 2;
+  const int title_y = bar.y - text_height(scale) - margin;
   fill_rect(image, panel_x, title_y - margin / 2, image.width - panel_x - margin / 2,
-            bar_y + bar_height + margin - title_y, kPanel, kPanelAlpha);
+            bar.y + bar.height + margin - title_y, kPanel, kPanelAlpha);
   draw_text(image, legend.label, image.width - margin - title_width, title_y, scale, kInk);
-  for (int row = 0; row < bar_height; ++row) {  // top row = max
-    const double fraction = legend.map.categorical
-                                ? std::floor((bar_height - 1 - row) * ticks / double(bar_height))
-                                : (bar_height - 1 - row) / double(bar_height - 1);
-    const double value = legend.map.categorical ? legend.min + fraction : fraction;
-    fill_rect(image, bar_x, bar_y + row, bar_width, 1, colour_of(legend.map, value));
-  }
-  for (int i = 0; i < ticks; ++i) {  // labels only: a tick mark beside a number reads as "−"
-    const double fraction = i / (ticks - 1.0);
+  draw_colour_bar(image, legend, bar, labels);
+  for (int i = 0; i < labels; ++i) {  // labels only: a tick mark beside a number reads as "−"
+    const double fraction = i / (labels - 1.0);
     const int y = legend.map.categorical
-                      ? bar_y + bar_height - (2 * i + 1) * bar_height / (2 * ticks)
-                      : bar_y + static_cast<int>(std::lround((1 - fraction) * (bar_height - 1)));
-    draw_text(image, legend_tick_label(legend, fraction), bar_x + bar_width + margin / 2 + scale,
+                      ? bar.y + bar.height - (2 * i + 1) * bar.height / (2 * labels)
+                      : bar.y + static_cast<int>(std::lround((1 - fraction) * (bar.height - 1)));
+    draw_text(image, legend_label(legend, fraction), bar.x + bar.width + margin / 2 + scale,
               y - text_height(scale) / 3, scale, kInk);
   }
 }
