@@ -24,7 +24,7 @@ enum class SectorShape {
   strip,
   // The whole wedge: each particle is in exactly one sector, but a bin's area grows with r, so
   // outer bins find particles closer to a loose surface and the fitted flank comes out flatter
-  // (0.3–0.6° low on random loose cones of 10–20°).
+  // (0.2–0.55° low on random loose cones of 45–10°, unbiased where grains rest on the surface).
   wedge,
 };
 
