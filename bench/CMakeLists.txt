@@ -1,0 +1,3 @@
+# Benchmarks print particle-steps per second; they are not tests (bench/README.md).
+add_executable(wetmix_bench_bed bench_bed.cpp)
+target_link_libraries(wetmix_bench_bed PRIVATE wetmix_core wetmix_warnings)
