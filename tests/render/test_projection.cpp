@@ -84,6 +84,19 @@ TEST(RenderProjection, OffAxisSphereCoversThePredictedEllipse) {
   EXPECT_GT(inside, 300);
 }
 
+// Wide angle, near and far off the axis: a strongly elongated ellipse, which
+// the impostor quad must still cover completely.
+TEST(RenderProjection, WideAngleSphereNearTheImageCornerStaysExact) {
+  Camera camera = axis_camera();
+  camera.fov_y_deg = 90;
+  const Eigen::Vector3d centre(0.8, -1.0, 0.5);
+  OffscreenRenderer renderer(kWidth, kHeight);
+  const Image image = renderer.render(one_sphere(centre, 0.3f), camera);
+  int inside = 0;
+  expect_silhouette(image, camera, centre, 0.3, &inside);
+  EXPECT_GT(inside, 1000);
+}
+
 // Headlight at the eye: on the optical axis the normal points at the eye, so the
 // pixel shows the material colour itself; elsewhere colour·(a + (1 − a)·cos θ)
 // with θ between the normal at the hit point and the ray back to the eye.
