@@ -161,3 +161,17 @@ TEST(MeshImport, BadFilesThrowMeshErrorWithThePath) {
     }
   }
 }
+
+TEST(MeshImport, SeveralObjectsAndQuadsBecomeOneTriangleMesh) {
+  // Two OBJ objects, the second a quad: assimp triangulates it, load_mesh
+  // appends both meshes and welds the shared corners (1,0,0) and (0,1,0).
+  const fs::path file = scratch_dir() / "two_objects.obj";
+  write_text(file,
+             "o first\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+             "o second\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 4 5 6 7\n");
+  const wg::TriangleMesh m = wg::load_mesh(file);
+  EXPECT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.vertices.size(), 5u);
+  EXPECT_TRUE(m.is_manifold());
+  EXPECT_TRUE(m.is_consistently_oriented());
+}
