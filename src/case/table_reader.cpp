@@ -169,7 +169,7 @@ Value TableReader::to_value(const toml::node& node, const std::string& path) con
   if (const auto* table = node.as_table()) {
     out.kind = Value::Kind::table;
     for (const auto& [k, v] : *table) {
-      out.fields.emplace_back(std::string(k.str()), to_value(v, path + "." + std::string(k.str())));
+      out.fields.push_back({std::string(k.str()), to_value(v, path + "." + std::string(k.str()))});
     }
     return out;
   }

@@ -15,8 +15,8 @@ double Value::number() const noexcept {
 
 const Value* Value::field(std::string_view key) const noexcept {
   auto it =
-      std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return f.first == key; });
-  return it == fields.end() ? nullptr : &it->second;
+      std::find_if(fields.begin(), fields.end(), [&](const ValueField& f) { return f.key == key; });
+  return it == fields.end() ? nullptr : &it->value;
 }
 
 Value Value::of_bool(bool b, int line) {
@@ -86,7 +86,9 @@ std::string to_toml_text(const Value& value) {
     }
     case Value::Kind::table: {
       std::vector<std::string> parts;
-      for (const auto& [k, v] : value.fields) parts.push_back(k + " = " + to_toml_text(v));
+      for (const auto& field : value.fields) {
+        parts.push_back(field.key + " = " + to_toml_text(field.value));
+      }
       return fmt::format("{{ {} }}", fmt::join(parts, ", "));
     }
   }

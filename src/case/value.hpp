@@ -22,6 +22,8 @@ struct Sourced {
   int line = kFromDefault;
 };
 
+struct ValueField;
+
 struct Value {
   enum class Kind { boolean, integer, real, string, array, table };
 
@@ -30,8 +32,8 @@ struct Value {
   std::int64_t integer = 0;
   double real = 0.0;
   std::string text;
-  std::vector<Value> items;                           // Kind::array
-  std::vector<std::pair<std::string, Value>> fields;  // Kind::table, sorted by key
+  std::vector<Value> items;        // Kind::array
+  std::vector<ValueField> fields;  // Kind::table, sorted by key
   int line = kFromDefault;
 
   bool is_number() const noexcept { return kind == Kind::integer || kind == Kind::real; }
@@ -43,6 +45,12 @@ struct Value {
   static Value of_int(std::int64_t i, int line = kFromDefault);
   static Value of_real(double x, int line = kFromDefault);
   static Value of_string(std::string s, int line = kFromDefault);
+};
+
+// One key of a table Value.
+struct ValueField {
+  std::string key;
+  Value value;
 };
 
 using Options = std::map<std::string, Value>;
