@@ -41,6 +41,10 @@ int Simulation::add_wall(std::unique_ptr<Wall> wall) {
 void Simulation::resume_at(double time, std::uint64_t steps) {
   time_ = time;
   steps_ = steps;
+  max_radius_ = 0.0;
+  min_radius_ = store_.size() ? store_.radius[0] : 0.0;
+  for (double r : store_.radius) max_radius_ = std::max(max_radius_, r), min_radius_ = std::min(min_radius_, r);
+  slots_.resize(store_.size() * kWallSlots);
   for (auto& w : walls_) w->update(time_);
   list_valid_ = true;
   forces_ready_ = true;

@@ -82,9 +82,12 @@ class Simulation {
   PairList& pair_list() { return list_; }
   std::vector<WallSlot>& wall_slots() { return slots_; }
   std::vector<Vec3>& reference_positions() { return reference_; }
-  // After a checkpoint restored every array (forces included: recomputing them
-  // would advance the contact history twice).
+  // After a checkpoint restored every array — particles (forces included:
+  // recomputing them would advance the contact history twice), pair list with
+  // history, wall slots, reference positions, and config().skin — continue at
+  // (time, steps) exactly as the uninterrupted run would.
   void resume_at(double time, std::uint64_t steps);
+  void set_skin(double skin) { config_.skin = skin; }
 
  private:
   std::vector<Material> materials_;
