@@ -72,4 +72,13 @@ void to_json(nlohmann::json& out, const KineticEnergy& e) {
          {"particles", e.per_particle.size()}};
 }
 
+nlohmann::json summary_json(const KineticEnergy& energy, const KineticEnergyOptions& options) {
+  nlohmann::json out = energy;
+  if (options.settle_threshold) {
+    out["settle_threshold"] = *options.settle_threshold;
+    out["settled"] = is_settled(energy, *options.settle_threshold);
+  }
+  return out;
+}
+
 }  // namespace wetmix::analysis

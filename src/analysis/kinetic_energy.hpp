@@ -38,5 +38,7 @@ bool is_settled(const KineticEnergy& energy, double threshold_per_particle);
 
 // Totals only; the per-particle list stays out of summary.json.
 void to_json(nlohmann::json& out, const KineticEnergy& energy);
+// The totals plus "settled" (is_settled) and "settle_threshold" when a threshold is set.
+nlohmann::json summary_json(const KineticEnergy& energy, const KineticEnergyOptions& options);
 
 }  // namespace wetmix::analysis

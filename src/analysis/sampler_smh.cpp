@@ -66,6 +66,7 @@ void deposit(const ParticleArrays& particles, const SamplerOptions& o, SamplerRe
     const double mass = particles.masses[i];
     const bool pebble = material_selected(o.pebble_materials, material);
     ++cell.particles;
+    cell.members.push_back(i);
     cell.total_mass += mass;
     if (pebble) cell.pebble_mass += mass;
     ++result.particles_inside;

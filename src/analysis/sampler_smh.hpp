@@ -34,6 +34,7 @@ struct SamplerCell {
   int ix = 0, iy = 0;  // cell index; cells are stored row-major, ix fastest
   Eigen::Vector2d min = Eigen::Vector2d::Zero(), max = Eigen::Vector2d::Zero();
   int particles = 0;
+  std::vector<std::size_t> members;         // indices of those particles (not written to JSON)
   double pebble_mass = 0.0;                 // [kg]
   double total_mass = 0.0;                  // [kg], counted materials
   std::optional<double> pebble_mass_ratio;  // X_i; empty when the cell holds no mass

@@ -64,6 +64,14 @@ TEST(KineticEnergy, JsonHasTotals) {
   const nlohmann::json json = kinetic_energy(KnownSet{}.arrays());
   EXPECT_DOUBLE_EQ(json.at("translational").get<double>(), 26.5);
   EXPECT_EQ(json.at("particles").get<int>(), 3);
+  EXPECT_FALSE(json.contains("settled"));
+}
+
+TEST(KineticEnergy, SummaryJsonSaysSettled) {
+  const KineticEnergy energy = kinetic_energy(KnownSet{}.arrays());  // mean 8.877 J
+  const nlohmann::json json = summary_json(energy, {.settle_threshold = 9.0});
+  EXPECT_TRUE(json.at("settled").get<bool>());
+  EXPECT_FALSE(summary_json(energy, {.settle_threshold = 1.0}).at("settled").get<bool>());
 }
 
 }  // namespace

@@ -87,6 +87,7 @@ TEST(SamplerSmh, MatchesHandComputationSkippingEmptyCells) {
   EXPECT_FALSE(result.cells[3].pebble_mass_ratio.has_value());
   EXPECT_FALSE(result.cells[3].used);
   EXPECT_DOUBLE_EQ(*result.cells[2].pebble_mass_ratio, 0.25);  // row-major: (0,1) is index 2
+  EXPECT_EQ(result.cells[1].members, (std::vector<std::size_t>{1, 2}));
 }
 
 TEST(SamplerSmh, MatchesHandComputationWithEmptyCellsAsZero) {
