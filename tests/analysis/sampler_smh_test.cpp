@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -17,8 +18,8 @@ namespace {
 constexpr int kPebble = 0;
 constexpr int kSand = 1;
 // Sphere masses at 2680 kg/m³ (paper Table 5): pebble d = 12 mm, sand d = 5 mm.
-const double kPebbleMass = 2680.0 * M_PI / 6.0 * std::pow(12e-3, 3);
-const double kSandMass = 2680.0 * M_PI / 6.0 * std::pow(5e-3, 3);
+const double kPebbleMass = 2680.0 * std::numbers::pi / 6.0 * std::pow(12e-3, 3);
+const double kSandMass = 2680.0 * std::numbers::pi / 6.0 * std::pow(5e-3, 3);
 
 struct Deposit {
   std::vector<Eigen::Vector3d> positions;
