@@ -114,6 +114,20 @@ TEST(AngleOfRepose, RotationAboutVerticalLeavesResultUnchanged) {
   }
 }
 
+TEST(AngleOfRepose, HeapAwayFromOriginOnRaisedFloorGivesSameResult) {
+  const SphereSet cone = sand_cone(30.0, true);
+  SphereSet moved = cone;
+  for (auto& p : moved.positions) p += Eigen::Vector3d(0.3, -0.2, 0.1);
+  AngleOfReposeOptions raised;
+  raised.floor_z = 0.1;
+  const AngleOfReposeResult reference = angle_of_repose(cone.arrays());
+  const AngleOfReposeResult result = angle_of_repose(moved.arrays(), raised);
+  EXPECT_NEAR(result.axis_xy.x(), reference.axis_xy.x() + 0.3, 1e-12);
+  EXPECT_NEAR(result.axis_xy.y(), reference.axis_xy.y() - 0.2, 1e-12);
+  EXPECT_NEAR(result.height, reference.height, 1e-12);
+  EXPECT_NEAR(result.angle_deg, reference.angle_deg, 0.05);  // bins may differ by rounding
+}
+
 TEST(AngleOfRepose, PerfectAxisymmetricConeHasZeroSpread) {
   const double angle = 30.0;
   const SphereSet cone = testing::ring_cone(kSandRadius, 0.1, angle, 0.7 * kSandRadius, 16 * 40);
