@@ -1,0 +1,43 @@
+// Runs the case's [[analysis]] entries on the particle state: those marked
+// "every_frame" at each output frame (kept as time series), the rest at the end.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "case/case_spec.hpp"
+#include "core/particles.hpp"
+
+namespace wetmix::app {
+
+nlohmann::json to_json(const casefile::Value& value);
+
+class AnalysisRunner {
+ public:
+  // Parses every analysis's options now, so bad options fail before the run
+  // (casefile::InputError with the entry's line).
+  explicit AnalysisRunner(const casefile::CaseSpec& spec);
+  void on_frame(double time, const core::ParticleStore& particles);
+  // Results of every analysis under its name; series as {time: [...], value: [...]}.
+  nlohmann::json finish(double time, const core::ParticleStore& particles);
+  nlohmann::json series() const { return series_; }
+  void restore_series(nlohmann::json s) { series_ = std::move(s); }
+
+ private:
+  struct Entry {
+    casefile::AnalysisType type;
+    std::string name;
+    bool every_frame;
+    nlohmann::json options;
+    int line;
+  };
+  const casefile::CaseSpec& spec_;
+  std::vector<std::string> material_names_;
+  std::vector<Entry> entries_;
+  nlohmann::json series_ = nlohmann::json::object();
+
+  nlohmann::json evaluate(const Entry& e, const core::ParticleStore& particles) const;
+};
+
+}  // namespace wetmix::app

@@ -1,0 +1,62 @@
+#include "app/build_run.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <numbers>
+
+#include "app/build_parts.hpp"
+#include "core/mesh_wall.hpp"
+#include "core/time_step.hpp"
+#include "geometry/errors.hpp"
+
+namespace wetmix::app {
+
+using core::Vec3;
+
+RunSetup build_run(const casefile::CaseSpec& spec, int threads) {
+  RunSetup out;
+  std::vector<geometry::MeshScene> scenes = load_bodies(spec, out.warnings);
+  std::vector<geometry::MotionTimeline> motions;
+  for (const auto& b : spec.bodies) motions.push_back(motion_of(spec, b));
+
+  const auto inside = [&](int body, const Vec3& x) {
+    const auto pose = motions[body].pose(0.0);
+    return scenes[body].contains(pose.to_body(x));
+  };
+  const auto bounds = [&](int body) {
+    const auto pose = motions[body].pose(0.0);
+    Eigen::AlignedBox3d box;
+    const auto b = scenes[body].bounds();
+    for (int c = 0; c < 8; ++c) box.extend(pose.apply(b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))));
+    return box;
+  };
+  out.fills = std::make_unique<FillPlan>(spec, static_cast<std::uint64_t>(spec.simulation.seed.value),
+                                         inside, bounds);
+
+  std::vector<core::Material> materials = make_materials(spec, *out.fills);
+  core::PairTable table = make_pair_table(spec, materials);
+
+  core::SimulationConfig cfg;
+  cfg.gravity = spec.simulation.gravity.value;
+  cfg.skin = spec.simulation.skin.value;
+  cfg.threads = threads > 0 ? threads : spec.simulation.threads.value;
+  if (cfg.threads <= 0) cfg.threads = omp_get_max_threads();
+  if (spec.simulation.domain) cfg.domain = Eigen::AlignedBox3d(spec.simulation.domain->value.min, spec.simulation.domain->value.max);
+  choose_time_step(spec, materials, table, cfg, out);
+
+  out.sim = std::make_unique<core::Simulation>(materials, std::move(table), cfg);
+  for (const auto& w : spec.walls)
+    out.sim->add_wall(std::make_unique<core::PlaneWall>(w.name.value, w.material_index, w.point.value,
+                                                        w.normal.value));
+  for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+    const auto& body = spec.bodies[b];
+    out.body_walls.push_back(out.sim->add_wall(std::make_unique<core::MeshWall>(
+        body.name.value, body.material_index, std::move(scenes[b]), std::move(motions[b]))));
+  }
+  for (const auto& p : spec.particles)
+    out.sim->add_particle(p.position, 0.5 * p.diameter, p.material_index, p.velocity, p.angular_velocity);
+  return out;
+}
+
+}  // namespace wetmix::app
