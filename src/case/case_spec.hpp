@@ -244,6 +244,9 @@ struct CaseSpec {
 
   // FNV-1a hash of normalised_text as 16 hex digits: the same for the same run.
   std::string fingerprint() const { return fingerprint_; }
+  // The same over [[materials]], [[interactions]] and [model] only: the contact model and its
+  // parameters, for ledgers that compare models across runs of different set-ups.
+  std::string model_fingerprint() const { return model_fingerprint_; }
   // Index into materials, or -1.
   int material_index(std::string_view material_name) const noexcept;
   // The [[interactions]] entry of two materials (either order), or nullptr.
@@ -253,6 +256,7 @@ struct CaseSpec {
   InputError error_at(int line, const std::string& key, const std::string& message) const;
 
   std::string fingerprint_;  // set by load_case and parse_case
+  std::string model_fingerprint_;
 };
 
 // Reads, overrides (--set PATH=VALUE, applied before validation) and validates a case file.

@@ -71,6 +71,11 @@ CaseSpec build_spec(toml::table root, const std::filesystem::path& file,
   normal.get_as<toml::table>("output")->erase("directory");
   spec.normalised_text = serialise(normal);
   spec.fingerprint_ = hex16(fnv1a64(spec.normalised_text));
+  toml::table model;
+  for (const char* key : {"materials", "interactions", "model"}) {
+    if (const toml::node* node = normal.get(key)) model.insert(key, *node);
+  }
+  spec.model_fingerprint_ = hex16(fnv1a64(serialise(model)));
   return spec;
 }
 

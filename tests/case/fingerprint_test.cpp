@@ -41,6 +41,17 @@ TEST(Fingerprint, ChangedByAnyValue) {
   EXPECT_NE(base, fingerprint("minimal.toml", {"fill.sand.count=101"}));
 }
 
+TEST(Fingerprint, ModelFingerprintCoversOnlyTheContactModel) {
+  const CaseSpec base = load_case(test::data_file("full.toml"));
+  const CaseSpec longer = load_case(test::data_file("full.toml"), {"simulation.duration=3"});
+  const CaseSpec rougher =
+      load_case(test::data_file("full.toml"), {"interactions.sand-steel.static_friction=0.2"});
+  EXPECT_NE(base.fingerprint(), longer.fingerprint());
+  EXPECT_EQ(base.model_fingerprint(), longer.model_fingerprint());
+  EXPECT_NE(base.model_fingerprint(), rougher.model_fingerprint());
+  EXPECT_NE(base.model_fingerprint(), base.fingerprint());
+}
+
 TEST(Fingerprint, ChangedByTheMeshContent) {
   const auto dir = std::filesystem::temp_directory_path() / "wetmix_case_fingerprint";
   std::filesystem::create_directories(dir);
