@@ -132,7 +132,7 @@ void cross_check(TableReader& root, CaseSpec& spec) {
   check_interaction_pairs(spec);
   toml::table& simulation = *root.normal().get_as<toml::table>("simulation");
   if (spec.simulation.skin.line == kFromDefault) {
-    // Neighbour-list skin of 0.3 d_min: rebuilds stay rare while the list stays short.
+    // Default skin 0.3 d_min (docs/case-format.md): rebuilds stay rare, the list short.
     spec.simulation.skin.value = 0.3 * smallest_diameter(spec);
     simulation.insert_or_assign("skin", spec.simulation.skin.value);
   }

@@ -26,7 +26,7 @@ void read_start_stop(TableReader& entry, MotionSpec& m) {
   }
 }
 
-// rpm or rad_per_s (exactly one); ω = 2π rpm / 60.
+// rpm or rad_per_s (exactly one); ω = 2π rpm / 60 (one revolution is 2π rad, a minute 60 s).
 Sourced<double> read_angular_speed(TableReader& entry) {
   const bool has_rpm = entry.has("rpm");
   if (has_rpm == entry.has("rad_per_s")) entry.fail("rpm", "give exactly one of rpm and rad_per_s");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 
 #include "case/sections.hpp"
 #include "case_test_support.hpp"
@@ -53,7 +54,9 @@ TEST(Fingerprint, ModelFingerprintCoversOnlyTheContactModel) {
 }
 
 TEST(Fingerprint, ChangedByTheMeshContent) {
-  const auto dir = std::filesystem::temp_directory_path() / "wetmix_case_fingerprint";
+  // A folder of its own, so that concurrent runs of the suite do not share it.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("wetmix_case_fingerprint_" + std::to_string(std::random_device{}()));
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(test::data_file("full.toml"), dir / "full.toml",
                              std::filesystem::copy_options::overwrite_existing);
