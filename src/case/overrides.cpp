@@ -174,7 +174,7 @@ void apply_one(toml::table& root, const Override& o, const std::string& file) {
       }
       current = &(*array)[index];
     } else {
-      error.fail(fmt::format("{} is a {}, not a table or array",
+      error.fail(fmt::format("{} is a value ({}), not a table or array",
                              fmt::join(o.segments.begin(), o.segments.begin() + i, "."),
                              toml_type_name(*current)));
     }

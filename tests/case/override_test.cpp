@@ -74,9 +74,9 @@ TEST(Override, BadOverridesNameTheSetPath) {
       override_error("full.toml", {"bodies.drum.motion.5.rpm=1"})
           .find("--set bodies.drum.motion.5.rpm: index 5 is out of range (motion has 1 entries)"),
       std::string::npos);
-  EXPECT_NE(
-      override_error("full.toml", {"simulation.duration.x=1"}).find("is a number, not a table"),
-      std::string::npos);
+  EXPECT_NE(override_error("full.toml", {"simulation.duration.x=1"})
+                .find("simulation.duration is a value (number), not a table"),
+            std::string::npos);
   EXPECT_NE(override_error("full.toml", {"model.effects=[hertz"}).find("VALUE is not a TOML value"),
             std::string::npos);
   EXPECT_NE(
