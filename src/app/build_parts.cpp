@@ -142,18 +142,26 @@ core::PairTable make_pair_table(const casefile::CaseSpec& spec,
 }
 
 void choose_time_step(const casefile::CaseSpec& spec, const std::vector<core::Material>& materials,
-                      const core::PairTable& table, core::SimulationConfig& cfg, RunSetup& out) {
-  // The smallest particle sets the Rayleigh time (EDEM practice, physics.md §6).
-  double r_min = 0.0;
+                      const core::PairTable& table, const FillPlan& fills,
+                      core::SimulationConfig& cfg, RunSetup& out) {
+  // The smallest particle of each material sets its Rayleigh time (EDEM,
+  // physics.md §6); the stiffest of them sets the step (pebbles, G = 8 GPa, are
+  // stiffer than the finer but softer sand).
+  std::vector<double> r_min(materials.size(), 0.0);
+  const auto note = [&](int m, double r) { r_min[m] = r_min[m] > 0 ? std::min(r_min[m], r) : r; };
+  for (const auto& f : fills.fills())
+    for (double d : f.diameters) note(f.material, 0.5 * d);
+  for (const auto& p : spec.particles) note(p.material_index, 0.5 * p.diameter);
   int mat = -1;
   for (std::size_t k = 0; k < materials.size(); ++k) {
+    if (r_min[k] <= 0) continue;
     const auto& p = materials[k].props;
-    if (p.is_wall) continue;
-    if (mat < 0 || p.nominal_radius < r_min) r_min = p.nominal_radius, mat = static_cast<int>(k);
+    const double tr = core::rayleigh_time(r_min[k], p.density, p.shear_modulus, p.poisson_ratio);
+    if (mat < 0 || tr < out.rayleigh_time) out.rayleigh_time = tr, mat = static_cast<int>(k);
   }
   if (mat < 0) throw spec.error_at(0, "fill", "the case has no particles");
   const auto& p = materials[mat].props;
-  out.rayleigh_time = core::rayleigh_time(r_min, p.density, p.shear_modulus, p.poisson_ratio);
+  const double r = r_min[mat];
   const auto& ts = spec.simulation.timestep.value;
   cfg.dt = ts ? *ts : spec.simulation.rayleigh_fraction.value * out.rayleigh_time;
   if (cfg.dt > 0.4 * out.rayleigh_time)
@@ -161,9 +169,9 @@ void choose_time_step(const casefile::CaseSpec& spec, const std::vector<core::Ma
                                        cfg.dt, out.rayleigh_time));
   // Hertz contact time of two such particles at a characteristic impact speed.
   const double speed = std::max(1.0, std::sqrt(2.0 * cfg.gravity.norm() * 0.5));
-  const double m = p.density * 4.0 / 3.0 * std::numbers::pi * r_min * r_min * r_min;
+  const double m = p.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   const auto& hm = std::get<models::HertzMindlin::Params>(table.get(mat, mat).params);
-  out.contact_time = core::hertz_contact_time(0.5 * m, 0.5 * r_min, hm.e_star, speed);
+  out.contact_time = core::hertz_contact_time(0.5 * m, 0.5 * r, hm.e_star, speed);
   if (out.contact_time < 10.0 * cfg.dt)
     out.warnings.push_back(fmt::format(
         "a contact at {:.2g} m/s lasts {:.3g} s, only {:.1f} time steps (fewer than 10)", speed,

@@ -21,9 +21,11 @@ std::vector<core::Material> make_materials(const casefile::CaseSpec& spec, const
 core::PairTable make_pair_table(const casefile::CaseSpec& spec,
                                 const std::vector<core::Material>& materials);
 
-// dt = timestep, or rayleigh_fraction × T_R of the smallest particle; warns when
-// dt > 0.4 T_R or when a contact lasts fewer than 10 steps.
+// dt = timestep, or rayleigh_fraction × the smallest Rayleigh time over the
+// particle materials (each at its smallest radius); warns when dt > 0.4 T_R or
+// when a contact lasts fewer than 10 steps.
 void choose_time_step(const casefile::CaseSpec& spec, const std::vector<core::Material>& materials,
-                      const core::PairTable& table, core::SimulationConfig& cfg, RunSetup& out);
+                      const core::PairTable& table, const FillPlan& fills,
+                      core::SimulationConfig& cfg, RunSetup& out);
 
 }  // namespace wetmix::app

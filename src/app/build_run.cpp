@@ -14,7 +14,7 @@ namespace wetmix::app {
 
 using core::Vec3;
 
-RunSetup build_run(const casefile::CaseSpec& spec, int threads) {
+RunSetup build_run(const casefile::CaseSpec& spec, int threads, bool add_particles) {
   RunSetup out;
   std::vector<geometry::MeshScene> scenes = load_bodies(spec, out.warnings);
   std::vector<geometry::MotionTimeline> motions;
@@ -43,7 +43,7 @@ RunSetup build_run(const casefile::CaseSpec& spec, int threads) {
   cfg.threads = threads > 0 ? threads : spec.simulation.threads.value;
   if (cfg.threads <= 0) cfg.threads = omp_get_max_threads();
   if (spec.simulation.domain) cfg.domain = Eigen::AlignedBox3d(spec.simulation.domain->value.min, spec.simulation.domain->value.max);
-  choose_time_step(spec, materials, table, cfg, out);
+  choose_time_step(spec, materials, table, *out.fills, cfg, out);
 
   out.sim = std::make_unique<core::Simulation>(materials, std::move(table), cfg);
   for (const auto& w : spec.walls)
@@ -55,7 +55,7 @@ RunSetup build_run(const casefile::CaseSpec& spec, int threads) {
         body.name.value, body.material_index, std::move(scenes[b]), std::move(motions[b]))));
   }
   for (const auto& p : spec.particles)
-    out.sim->add_particle(p.position, 0.5 * p.diameter, p.material_index, p.velocity, p.angular_velocity);
+    if (add_particles) out.sim->add_particle(p.position, 0.5 * p.diameter, p.material_index, p.velocity, p.angular_velocity);
   return out;
 }
 

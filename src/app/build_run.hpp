@@ -22,7 +22,8 @@ struct RunSetup {
   double contact_time = 0.0;          // Hertz contact time at the characteristic speed
 };
 
-// `threads` > 0 overrides [simulation] threads. Throws casefile::InputError.
-RunSetup build_run(const casefile::CaseSpec& spec, int threads);
+// `threads` > 0 overrides [simulation] threads. Explicit [[particles]] are added
+// unless the run resumes (the checkpoint holds them). Throws casefile::InputError.
+RunSetup build_run(const casefile::CaseSpec& spec, int threads, bool add_particles = true);
 
 }  // namespace wetmix::app

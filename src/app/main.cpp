@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/effect_schema.hpp"
+#include "app/render_command.hpp"
 #include "app/run_case.hpp"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,16 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "threads (default: the case's)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress lines");
 
+  RenderOptions render;
+  auto* render_cmd = cli.add_subcommand("render", "render a run's frames to PNG");
+  render_cmd->add_option("input", render.input, "run directory or particles.h5")->required();
+  render_cmd->add_option("--every", render.every, "render every K-th frame");
+  render_cmd->add_option("--color-by", render.color_by, "material|speed|moisture");
+  render_cmd->add_option("--camera", render.camera, "front|side|top|iso");
+  render_cmd->add_option("--output", render.output, "output directory (default: INPUT/frames)");
+  render_cmd->add_option("--size", render.size, "WIDTHxHEIGHT");
+  render_cmd->add_flag("--video", render.video, "also write an mp4 when ffmpeg is installed");
+
   cli.add_subcommand("effects", "list the registered effects with their parameters");
 
   try {
@@ -33,6 +44,7 @@ int main(int argc, char** argv) {
     if (!output.empty()) run.output = output;
     return run_case(run);
   }
+  if (render_cmd->parsed()) return render_command(render);
   std::cout << describe_effects();
   return 0;
 }

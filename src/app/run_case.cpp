@@ -144,7 +144,7 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
 int run_case(const RunOptions& opt) {
   try {
     const casefile::CaseSpec spec = casefile::load_case(opt.case_file, opt.overrides, effect_schema());
-    RunSetup setup = build_run(spec, opt.threads);
+    RunSetup setup = build_run(spec, opt.threads, !opt.resume);
     for (const auto& w : setup.warnings) std::fprintf(stderr, "wetmix: warning: %s\n", w.c_str());
     AnalysisRunner analyses(spec);
     const auto dir = opt.output ? *opt.output : std::filesystem::path(spec.output.directory.value);
