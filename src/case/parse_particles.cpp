@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <fstream>
+#include <optional>
 
 #include "case/sections.hpp"
 
@@ -26,6 +27,24 @@ std::vector<std::string> split_csv_line(const std::string& line) {
     if (comma == std::string::npos) return fields;
     begin = comma + 1;
   }
+}
+
+// Why a particle may not start at `x`: outside the domain (leaving it ends the run) or behind a
+// wall (a wall is an infinite plane whose normal points to the particles' side).
+std::optional<std::string> position_fault(const CaseSpec& spec, const Vec3& x) {
+  const std::string where = fmt::format("[{}, {}, {}]", x.x(), x.y(), x.z());
+  if (spec.simulation.domain) {
+    const Box& box = spec.simulation.domain->value;
+    if (!((x.array() >= box.min.array()).all() && (x.array() <= box.max.array()).all())) {
+      return where + " is outside simulation.domain";
+    }
+  }
+  for (const WallSpec& w : spec.walls) {
+    if ((x - w.point.value).dot(w.normal.value) <= 0.0) {
+      return fmt::format("{} is behind wall {}", where, w.name.value);
+    }
+  }
+  return std::nullopt;
 }
 
 class CsvParticleReader {
@@ -80,6 +99,7 @@ class CsvParticleReader {
     p.position = Vec3(v[2], v[3], v[4]);
     p.velocity = Vec3(v[5], v[6], v[7]);
     p.angular_velocity = Vec3(v[8], v[9], v[10]);
+    if (auto fault = position_fault(spec_, p.position)) fail(line, "position", *fault);
     return p;
   }
 
@@ -105,6 +125,7 @@ ParticleSpec read_particle(TableReader& entry, const CaseSpec& spec) {
   p.material_index = resolve_material(entry, spec, "material", p.material);
   p.diameter = entry.number("diameter", positive()).value;
   p.position = entry.vec3("position").value;
+  if (auto fault = position_fault(spec, p.position)) entry.fail("position", *fault);
   p.velocity = entry.vec3("velocity", Vec3::Zero()).value;
   p.angular_velocity = entry.vec3("angular_velocity", Vec3::Zero()).value;
   entry.reject_unknown();
