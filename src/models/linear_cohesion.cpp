@@ -1,6 +1,12 @@
 #include "models/linear_cohesion.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
+
+#include "models/liquid_bridge.hpp"
+#include "moisture/cohesion.hpp"
+#include "moisture/input_error.hpp"
 
 namespace wetmix::models {
 
@@ -12,24 +18,100 @@ double cohesion_area_factor(const std::string& convention, bool wall_pair) {
   throw EffectConfigError("area", "must be hertz, sjkr or sjkr2");
 }
 
+namespace {
+
+// 1/E* = (1 − νa²)/Ea + (1 − νb²)/Eb (paper eq. 3).
+double effective_modulus(const MaterialProps& a, const MaterialProps& b) {
+  if (!(a.shear_modulus > 0.0) || !(b.shear_modulus > 0.0))
+    throw EffectConfigError("shear_modulus",
+                            "from_moisture needs both materials' shear modulus > 0");
+  const auto compliance = [](const MaterialProps& m) {
+    return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.young_modulus();
+  };
+  return 1.0 / (compliance(a) + compliance(b));
+}
+
+// Weight m g of one grain (m = ρ 4/3 π R³, nominal R); +∞ without grains (walls are never the
+// lighter partner).
+double grain_weight(const MaterialProps& m) {
+  if (m.is_wall || !(m.nominal_radius > 0.0)) return std::numeric_limits<double>::infinity();
+  const double r = m.nominal_radius;
+  return m.density * 4.0 / 3.0 * std::numbers::pi * r * r * r * kReferenceGravity;
+}
+
+moisture::CohesionArea library_area(const std::string& convention) {
+  if (convention == "sjkr") return moisture::CohesionArea::sjkr;
+  if (convention == "sjkr2") return moisture::CohesionArea::sjkr2;
+  return moisture::CohesionArea::edem_v2;  // "hertz": A = π R* δ
+}
+
+// The reference load whose Hertz overlap is δ_ref (docs/moisture.md §4).
+double reference_load(const PairInputs& in, double bridge_force) {
+  const std::string rule = in.option("k_reference", "weight");
+  if (rule == "bridge") return bridge_force;
+  if (rule != "weight") throw EffectConfigError("k_reference", "must be weight or bridge");
+  return std::min(grain_weight(in.a), grain_weight(in.b));
+}
+
+}  // namespace
+
+void derive_cohesion_from_moisture(const PairInputs& in, LinearCohesion::Params& p) try {
+  const PairBridge bridge = pair_bridge(in);
+  p.from_moisture = true;
+  p.bridge_volume = bridge.volume;
+  p.k = 0.0;
+  if (bridge.volume <= 0.0) return;  // dry pair: no bridge, no cohesion
+  const moisture::CapillaryModel model = capillary_model_option(in, "k_force", "");
+  const double ra = bridge.radius_a, rb = bridge.radius_b;
+  p.bridge_force = bridge_force(0.0, bridge.volume, ra, rb, bridge.liquid, model);
+  p.reference_radius = moisture::effective_radius(ra, rb);  // paper eq. 4
+  p.reference_overlap = moisture::hertz_overlap_under_load(
+      reference_load(in, p.bridge_force), effective_modulus(in.a, in.b),
+      p.reference_radius);  // paper eq. 1 inverted
+  const double area = moisture::cohesion_contact_area(library_area(in.option("area", "hertz")), ra,
+                                                      rb, p.reference_overlap, bridge.volume);
+  p.k = moisture::cohesion_energy_density(p.bridge_force, area);  // paper eq. 10: k = F / A
+} catch (const moisture::InputError& e) {
+  throw EffectConfigError(e.key(), e.what());
+}
+
 EffectInfo LinearCohesion::info() {
   EffectInfo i;
   i.name = name;
   i.summary = "linear cohesion F = k A (EDEM Linear Cohesion V2), attractive while in contact";
   i.equations =
       "F = k A (paper eq. 10); A = pi R* dn (hertz, EDEM V2, default), 2 pi R* dn (sjkr), "
-      "4 pi R* dn (sjkr2; 2 pi R dn at walls); R* = R_p at walls (physics.md §3)";
-  i.parameters = {{"cohesion_energy_density", "J/m^3", 0.0, 0.0, 1e8, 1e5, 1e6, true, false,
-                   "cohesion energy density k"}};
-  i.options = {{"area", {"hertz", "sjkr", "sjkr2"}, "hertz", "contact area convention"}};
+      "4 pi R* dn (sjkr2; 2 pi R dn at walls); R* = R_p at walls (physics.md §3); from_moisture: "
+      "k = F_bridge(s = 0) / A(delta_ref), V_b by paper eq. 5 per species, F_bridge by paper eqs. "
+      "6-9 (or k_force), delta_ref = (3 W / (4 E* sqrt(R*)))^(2/3) (paper eq. 1 inverted) with W "
+      "the "
+      "lighter grain's weight (k_reference = weight) or the bridge force (bridge); "
+      "docs/moisture.md §4";
+  i.parameters = {{"cohesion_energy_density", "J/m^3", 0.0, 0.0, 1e8, 1e5, 1e6, true, true,
+                   "cohesion energy density k, or \"from_moisture\" (docs/moisture.md §4)"}};
+  i.options = {
+      {"area", {"hertz", "sjkr", "sjkr2"}, "hertz", "contact area convention"},
+      {"k_reference",
+       {"weight", "bridge"},
+       "weight",
+       "from_moisture: delta_ref = Hertz overlap under the lighter grain's weight, or under the "
+       "bridge force"},
+      {"k_force",
+       {"willett", "willett_simplified", "mikami"},
+       "willett",
+       "from_moisture: bridge force law at contact"}};
   return i;
 }
 
 LinearCohesion::Params LinearCohesion::configure(const PairInputs& in) {
   Params p;
+  p.area_factor = cohesion_area_factor(in.option("area", "hertz"), in.wall_pair());
+  if (in.is_string("cohesion_energy_density", "from_moisture")) {
+    derive_cohesion_from_moisture(in, p);
+    return p;
+  }
   p.k = in.number("cohesion_energy_density", 0.0);
   if (p.k < 0.0) throw EffectConfigError("cohesion_energy_density", "must be >= 0");
-  p.area_factor = cohesion_area_factor(in.option("area", "hertz"), in.wall_pair());
   return p;
 }
 

@@ -11,12 +11,13 @@
 #include "models/effect_set.hpp"
 #include "models/hertz_mindlin.hpp"
 #include "models/linear_cohesion.hpp"
+#include "models/liquid_bridge.hpp"
 #include "models/rolling_friction.hpp"
 
 namespace wetmix::models {
 
 // Normal-force effects first (their hooks run in this order), then the rest.
-using Effects = EffectSet<HertzMindlin, LinearCohesion, RollingFriction>;
+using Effects = EffectSet<HertzMindlin, LinearCohesion, LiquidBridge, RollingFriction>;
 
 // Per material pair: which effects act and their constants.
 struct PairModel {
