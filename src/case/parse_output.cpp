@@ -41,6 +41,12 @@ Sourced<CameraSpec> read_camera(TableReader& render) {
     const Sourced<std::string> preset = render.text("camera", "iso", presets);
     return {{preset.value}, preset.line};
   }
+  if (!node->is_table()) {
+    render.fail("camera",
+                fmt::format("expected a preset ({}) or a table {{eye, target, up, fov_deg}}, "
+                            "got {}",
+                            join_names(presets), toml_type_name(*node)));
+  }
   std::optional<TableReader> table = render.sub_table("camera");
   CameraSpec camera;
   camera.eye = table->vec3("eye").value;
