@@ -1,0 +1,50 @@
+// A triangle-mesh wall: one rigid body (geometry::MeshScene in its body frame)
+// moved by a prescribed geometry::MotionTimeline. Contacts follow the
+// one-surface-one-contact rule of docs/geometry.md; the core computes their
+// forces like any other wall contact (physics.md §1, R* = R_p, m* = m_p).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "core/walls.hpp"
+#include "geometry/mesh_scene.hpp"
+#include "geometry/motion.hpp"
+
+namespace wetmix::core {
+
+class MeshWall final : public Wall {
+ public:
+  MeshWall(std::string name, int material, geometry::MeshScene scene,
+           geometry::MotionTimeline motion = {});
+
+  // Caches the pose, the twist and the world bounding box at time t.
+  void update(double t) override;
+  // Deepest contacts first when there are more than `max`.
+  int find(const Vec3& centre, double radius, double margin, WallHit* out, int max) const override;
+  Vec3 velocity_at(const Vec3& p) const override { return twist_.velocity_at(p); }
+  Vec3 angular_velocity() const override { return twist_.angular; }
+  // False when the sphere of radius `reach` around `centre` misses the body's
+  // world bounding box (a broad phase: such particles are never queried).
+  bool may_touch(const Vec3& centre, double reach) const override;
+
+  const geometry::Pose& pose() const { return pose_; }
+  const geometry::Twist& twist() const { return twist_; }
+  const Eigen::AlignedBox3d& world_bounds() const { return world_bounds_; }
+  const geometry::MeshScene& scene() const { return scene_; }
+  const geometry::MotionTimeline& motion() const { return motion_; }
+
+ private:
+  geometry::MeshScene scene_;
+  geometry::MotionTimeline motion_;
+  Eigen::AlignedBox3d body_bounds_;
+  geometry::Pose pose_;
+  geometry::Twist twist_;
+  Eigen::AlignedBox3d world_bounds_;
+};
+
+// The axis-aligned box around `body` (body frame) placed at `pose`: the box of
+// its eight transformed corners.
+Eigen::AlignedBox3d transformed_bounds(const Eigen::AlignedBox3d& body, const geometry::Pose& pose);
+
+}  // namespace wetmix::core
