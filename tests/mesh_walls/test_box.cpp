@@ -28,17 +28,18 @@ void add_mesh_box(core::Simulation& sim) {
       geometry::make_box(Vec3::Zero(), Vec3::Constant(kBox), geometry::NormalDirection::Inward)));
 }
 
-// A 6 mm pebble thrown into the box, 200 steps per Hertz contact at 1 m/s.
+// A 6 mm pebble thrown into the box, 100 steps per Hertz contact at 1 m/s; it
+// meets the floor after 0.04 s and the wall x = 0.1 after 0.06 s.
 Track throw_pebble(void (*add_box)(core::Simulation&), double restitution) {
   const double r = 0.006;
   const double m = sphere_mass(r, 2500.0);
   SimSetup setup;
   setup.contact = Contact{restitution, 0.3};
-  setup.dt = core::hertz_contact_time(m, r, e_star(kSand, kSand), 1.0) / 200;
+  setup.dt = core::hertz_contact_time(m, r, e_star(kSand, kSand), 1.0) / 100;
   auto sim = make_sim(setup);
   add_box(sim);
-  sim.add_particle(Vec3(0.03, 0.04, 0.05), r, 0, Vec3(0.4, 0.25, -1.0), Vec3(0, 0, 30));
-  return run_tracked(sim, static_cast<int>(0.25 / setup.dt));
+  sim.add_particle(Vec3(0.07, 0.04, 0.05), r, 0, Vec3(0.4, 0.25, -1.0), Vec3(0, 0, 30));
+  return run_tracked(sim, static_cast<int>(0.12 / setup.dt));
 }
 
 // Step indices where the velocity along `axis` changes sign through a wall.
@@ -61,9 +62,9 @@ TEST(MeshWallBox, BouncesLikeTheAnalyticBox) {
   EXPECT_LT(max_difference(mesh.position, plane.position), 1e-9);
   EXPECT_LT(max_difference(mesh.velocity, plane.velocity), 1e-7);
   EXPECT_LT(max_difference(mesh.omega, plane.omega), 1e-4);
-  // It met the floor and at least one side wall.
+  // It met the floor and the wall x = 0.1.
   EXPECT_FALSE(reversals(mesh, 2).empty());
-  EXPECT_FALSE(reversals(mesh, 0).empty() && reversals(mesh, 1).empty());
+  EXPECT_FALSE(reversals(mesh, 0).empty());
 }
 
 TEST(MeshWallBox, FloorRestitutionAndRebound) {
