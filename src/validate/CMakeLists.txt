@@ -1,0 +1,34 @@
+# wetmix_validate: studies (compare), the run cache, ledger, reports and gnuplot plots.
+add_library(wetmix_validate STATIC
+  atomic_file.cpp
+  csv_table.cpp
+  statistics.cpp
+  measurements.cpp
+  study_values.cpp
+  study.cpp
+  subprocess.cpp
+  run_cache.cpp
+  observable.cpp
+  comparison.cpp
+  peer.cpp
+  model_description.cpp
+  ledger.cpp
+  report.cpp
+  plots.cpp
+  run_plan.cpp
+  compare.cpp
+  compare_command.cpp)
+target_include_directories(wetmix_validate PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(wetmix_validate PUBLIC wetmix_case nlohmann_json::nlohmann_json
+                      PRIVATE wetmix_analysis wetmix_moisture PkgConfig::TOMLPP fmt::fmt
+                              wetmix_warnings)
+
+# Runs spread over MPI ranks instead of local processes (mpi_runs.cpp), when OpenMPI is there.
+if(WETMIX_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_sources(wetmix_validate PRIVATE mpi_runs.cpp)
+    target_link_libraries(wetmix_validate PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(wetmix_validate PUBLIC WETMIX_WITH_MPI=1)
+  endif()
+endif()

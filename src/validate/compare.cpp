@@ -1,0 +1,125 @@
+#include "validate/compare.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "case/case_spec.hpp"
+#include "moisture/regime.hpp"
+#include "validate/ledger.hpp"
+#include "validate/observable.hpp"
+#include "validate/peer.hpp"
+#include "validate/plots.hpp"
+#include "validate/report.hpp"
+#include "validate/run_cache.hpp"
+#include "validate/run_plan.hpp"
+
+namespace wetmix::validate {
+namespace {
+
+casefile::InputError study_error(const Study& s, const std::string& key, const std::string& msg) {
+  const auto line = s.key_lines.find(key);
+  return {s.file.string(), line == s.key_lines.end() ? 0 : line->second, key, msg};
+}
+
+double observable_of(const Study& study, const PlannedRun& run) {
+  std::ifstream in(run.dir / "summary.json");
+  const auto summary = nlohmann::json::parse(in, nullptr, false);
+  const auto value = number_at(summary, study.observable);
+  if (!value)
+    throw study_error(
+        study, "study.observable",
+        "no number at '" + study.observable + "' in " + (run.dir / "summary.json").string());
+  return *value;
+}
+
+// Paper §3.1.2 gives regime thresholds for its pebbles and its sand; the name picks the table.
+moisture::RegimeTable regime_table(const Study& study, const std::string& material) {
+  std::string lower = material;
+  for (auto& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (lower.find("pebble") != std::string::npos) return moisture::pebble_regime_table();
+  if (lower.find("sand") != std::string::npos) return moisture::sand_regime_table();
+  throw study_error(
+      study, "study.regime_material",
+      "no regime table for '" + material + "' (the name must contain pebble or sand)");
+}
+
+void attach_regimes(Comparison& c, const Study& study, const casefile::CaseSpec& spec) {
+  if (!study.regime_material) return;
+  const std::string& name = *study.regime_material;
+  const int m = spec.material_index(name);
+  if (m < 0)
+    throw study_error(study, "study.regime_material", "no material '" + name + "' in the case");
+  const auto table = regime_table(study, name);
+  const std::string moisture_path = "materials." + name + ".moisture";
+  for (auto& p : c.points) {
+    if (p.pass) continue;
+    double moisture = spec.materials[static_cast<std::size_t>(m)].moisture.value;
+    for (std::size_t k = 0; k < study.conditions.size(); ++k)
+      if (study.conditions[k].case_path == moisture_path) moisture = p.point.condition_values[k];
+    p.regime = std::string(moisture::to_string(moisture::bridge_regime(moisture, table)));
+  }
+}
+
+Comparison collect(const Study& study, const std::vector<MeasuredPoint>& points,
+                   const std::vector<PlannedRun>& runs) {
+  Comparison c;
+  c.tolerance = study.tolerance;
+  for (const auto& cond : study.conditions) {
+    c.condition_paths.push_back(cond.case_path);
+    c.condition_columns.push_back(cond.column);
+  }
+  for (const auto& p : points) c.points.push_back({p});
+  for (const auto& run : runs) c.points[run.point].replicates.push_back(observable_of(study, run));
+  evaluate(c);
+  return c;
+}
+
+void write_outputs(const Study& study, const CompareResult& r) {
+  const ReportContext ctx{study.file.filename().string(),
+                          study.observable,
+                          r.model.effects + " (model fingerprint " + r.model.fingerprint + ")",
+                          study.peer.has_value(),
+                          r.runs_total,
+                          r.runs_executed};
+  write_reports(r.output_dir, r.comparison, ctx);
+  plot_comparison(r.output_dir, r.comparison, study.observable, study.reference_curve);
+  const auto& c = r.comparison;
+  const LedgerRow row{iso_time_now(),
+                      r.model,
+                      c.rmse,
+                      c.chi2_per_point.value_or(std::nan("")),
+                      c.max_relative_error,
+                      c.failing_count(),
+                      static_cast<int>(c.points.size())};
+  const auto ledger = study.dir / "ledger.csv";
+  append_ledger_row(ledger, row);
+  plot_error_history(study.dir / "error_history.png", read_ledger(ledger));
+}
+
+}  // namespace
+
+CompareResult compare(const Study& study, int jobs, const std::filesystem::path& output_dir) {
+  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  CompareResult r;
+  r.output_dir = output_dir.empty() ? study.dir / "compare" : output_dir;
+  std::filesystem::create_directories(r.output_dir);
+  std::vector<std::string> columns;
+  for (const auto& cond : study.conditions) columns.push_back(cond.column);
+  const auto points = read_measurements(study.measurements, columns, study.value_column);
+  const casefile::CaseSpec spec = casefile::load_case(study.case_file, study.fixed);
+  r.model = describe_model(spec);
+  const auto wetmix = find_wetmix();
+  auto runs = plan_runs(study, points, r.output_dir, hex16(file_hash(wetmix)));
+  r.runs_total = static_cast<int>(runs.size());
+  r.runs_executed = execute_runs(study, runs, wetmix, jobs);
+  r.comparison = collect(study, points, runs);
+  attach_regimes(r.comparison, study, spec);
+  if (study.peer) attach_peer_values(r.comparison, *study.peer, study.peer_column);
+  write_outputs(study, r);
+  return r;
+}
+
+}  // namespace wetmix::validate
