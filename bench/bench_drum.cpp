@@ -3,7 +3,7 @@
 // length 0.1 m, axis x, ≥ 50 000 triangles) turning at 10 rpm, against the
 // same lattice settled on an analytic floor in a box of five planes.
 // Prints one line per bed with particle-steps per second.
-// Usage: wetmix_bench_drum [particles=20000] [steps=300] [settle_s=0.02]
+// Usage: wetmix_bench_drum [particles=20000] [steps=300] [settle_s=0.01]
 //                          [facets=400] [rings=50] [threads=all]
 #include <omp.h>
 
@@ -28,7 +28,7 @@ constexpr double kRadius = 0.0025, kDrumRadius = 0.15, kHalfLength = 0.05;
 
 struct Options {
   int particles = 20000, steps = 300, facets = 400, rings = 50, threads = 0;
-  double settle = 0.02;
+  double settle = 0.01;
 };
 
 // Cap at x: rings of quads around a centre fan, `facets` around.
@@ -93,17 +93,20 @@ core::Simulation make_engine(int threads) {
   return core::Simulation(mats, table, cfg);
 }
 
-// A lattice (pitch 2.2 R) filling the drum from the bottom up.
+// A cubic lattice (pitch 2.02 R) filling the drum from the bottom up, every
+// grain 0.01 R from the wall or its neighbours: contacts form within ~2 ms.
 void add_lattice(core::Simulation& sim, int count) {
-  const double pitch = 2.2 * kRadius, reach = kDrumRadius - 1.5 * kRadius;
-  const int across = static_cast<int>(2 * (kHalfLength - kRadius) / pitch);
+  const double pitch = 2.02 * kRadius, gap = 1.01 * kRadius, reach = kDrumRadius - gap;
   int added = 0;
   for (double z = -reach; z < reach && added < count; z += pitch)
-    for (double y = -reach; y < reach && added < count; y += pitch)
-      for (int i = 0; i < across && added < count; ++i) {
-        if (y * y + z * z > reach * reach) continue;
-        sim.add_particle(Vec3(-kHalfLength + kRadius + (i + 0.5) * pitch, y, z), kRadius, 0);
-        ++added;
+    for (int j = 0; j * pitch <= reach && added < count; ++j)
+      for (int side : {1, -1}) {
+        const double y = side * j * pitch;
+        if ((j == 0 && side < 0) || y * y + z * z > reach * reach) continue;
+        for (double x = -kHalfLength + gap; x <= kHalfLength - gap && added < count; x += pitch) {
+          sim.add_particle(Vec3(x, y, z), kRadius, 0);
+          ++added;
+        }
       }
 }
 
