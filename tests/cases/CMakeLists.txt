@@ -6,12 +6,15 @@ set(mesh_tools ${PROJECT_SOURCE_DIR}/cases/tools/case_meshes.cpp
 wetmix_test(case_meshes_tests SOURCES case_meshes_test.cpp ${mesh_tools} LIBS wetmix_geometry)
 target_include_directories(case_meshes_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
-# With src/models in the build, validate against the app's effect schema (src/app has no
-# library target, so its effect_schema.cpp is compiled in).
+# Validate against the app's effect schema: from wetmix_runner when src/app is in the build, else
+# by compiling src/app/effect_schema.cpp over src/models, else without it.
 set(case_libs wetmix_case wetmix_geometry)
 set(case_sources shipped_cases_test.cpp paper_values_test.cpp shipped_cases.cpp ${mesh_tools})
 set(with_schema 0)
-if(TARGET wetmix_models)
+if(TARGET wetmix_runner)
+  list(APPEND case_libs wetmix_runner)
+  set(with_schema 1)
+elseif(TARGET wetmix_models)
   list(APPEND case_sources ${PROJECT_SOURCE_DIR}/src/app/effect_schema.cpp)
   list(APPEND case_libs wetmix_models fmt::fmt)
   set(with_schema 1)

@@ -12,6 +12,7 @@
 
 namespace cf = wetmix::casefile;
 namespace an = wetmix::analysis;
+using wetmix::tests::cases::case_test_name;
 using wetmix::tests::cases::load_shipped;
 using wetmix::tests::cases::shipped_case_names;
 
@@ -78,4 +79,4 @@ TEST_P(ShippedCaseAnalyses, OptionsParse) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, ShippedCaseAnalyses, ::testing::ValuesIn(shipped_case_names()),
-                         [](const auto& info) { return info.param; });
+                         case_test_name);

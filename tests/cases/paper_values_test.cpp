@@ -13,6 +13,7 @@
 
 namespace cf = wetmix::casefile;
 namespace wc = wetmix::cases;
+using wetmix::tests::cases::case_test_name;
 using wetmix::tests::cases::load_shipped;
 using wetmix::tests::cases::shipped_case_names;
 
@@ -93,7 +94,7 @@ TEST_P(PaperValues, ContactsAreTable6) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, PaperValues, ::testing::ValuesIn(shipped_case_names()),
-                         [](const auto& info) { return info.param; });
+                         case_test_name);
 
 namespace {
 

@@ -20,6 +20,7 @@
 namespace fs = std::filesystem;
 namespace cf = wetmix::casefile;
 namespace wc = wetmix::cases;
+using wetmix::tests::cases::case_test_name;
 using wetmix::tests::cases::load_shipped;
 using wetmix::tests::cases::shipped_case_names;
 
@@ -89,4 +90,4 @@ TEST_P(ShippedCase, RotatingBodiesTurnAboutTheirMeshAxis) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, ShippedCase, ::testing::ValuesIn(shipped_case_names()),
-                         [](const auto& info) { return info.param; });
+                         case_test_name);
