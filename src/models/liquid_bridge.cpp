@@ -183,6 +183,14 @@ LiquidBridge::Params LiquidBridge::configure(const PairInputs& in) try {
   p.volume = bridge.volume;
   p.rupture_distance =
       bridge_rupture_distance(p.volume, bridge.radius_a, bridge.radius_b, p.liquid, p.model);
+  p.nominal_radius_a = bridge.radius_a;
+  p.nominal_radius_b = bridge.radius_b;
+  if (p.model.law == moisture::CapillaryLaw::willett) {
+    const double r = moisture::willett_radius(bridge.radius_a, bridge.radius_b);  // paper eq. 9
+    p.willett = moisture::willett_coefficients(p.volume / (r * r * r), p.liquid.contact_angle);
+    p.willett_length = std::sqrt(p.volume / r);
+    p.willett_prefactor = 2.0 * std::numbers::pi * r * p.liquid.surface_tension;  // paper eq. 6
+  }
   return p;
 } catch (const moisture::InputError& e) {
   throw EffectConfigError(e.key(), e.what());

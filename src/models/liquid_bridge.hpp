@@ -13,6 +13,7 @@
 #include "models/effect.hpp"
 #include "moisture/capillary_force.hpp"
 #include "moisture/liquid.hpp"
+#include "moisture/willett.hpp"
 
 namespace wetmix::models {
 
@@ -57,6 +58,12 @@ struct LiquidBridge : EffectBase {
     double rupture_distance = 0.0;  // s_c, full gap, from the nominal radii, m
     moisture::Liquid liquid{};
     moisture::CapillaryModel model{};
+    // Willett at the nominal radii, precomputed (the common monodisperse case skips the
+    // regression's coefficients per call): R of paper eq. 9, f1..f4, sqrt(V/R), 2πRγ.
+    double nominal_radius_a = 0.0, nominal_radius_b = 0.0;
+    moisture::WillettCoefficients willett{};
+    double willett_length = 0.0;     // sqrt(V/R) of paper eq. 8
+    double willett_prefactor = 0.0;  // 2πRγ of paper eq. 6
   };
   struct State {
     bool formed = false;         // the bridge exists (formed by a contact, not yet ruptured)
@@ -93,6 +100,13 @@ struct LiquidBridge : EffectBase {
  private:
   static double force_at(double gap, const ContactKinematics& k, const Params& p) {
     const double r_j = k.wall ? std::numeric_limits<double>::infinity() : k.radius_j;
+    const bool nominal = (k.radius_i == p.nominal_radius_a && r_j == p.nominal_radius_b) ||
+                         (k.radius_i == p.nominal_radius_b && r_j == p.nominal_radius_a);
+    if (nominal && p.willett_prefactor > 0.0) {
+      const double scaled_half_gap = 0.5 * gap / p.willett_length;  // paper eq. 8, S = s/2
+      return p.willett_prefactor *
+             moisture::willett_dimensionless_force(scaled_half_gap, p.willett);  // eqs. 6, 7
+    }
     return bridge_force(gap, p.volume, k.radius_i, r_j, p.liquid, p.model);
   }
 };

@@ -7,6 +7,7 @@
 #include "models/moisture_report.hpp"
 #include "moisture/cohesion.hpp"
 #include "moisture/mikami.hpp"
+#include "moisture/willett.hpp"
 #include "wet_fixture.hpp"
 
 using namespace wetmix;
@@ -250,4 +251,34 @@ TEST(MoistureEffects, BadInputNamesTheKey) {
   EXPECT_EQ(key_of([&] { models::LinearCohesion::configure(in); }), "k_reference");
   in = inputs(pebble(-0.1), pebble(0.005));
   EXPECT_EQ(key_of([&] { models::LiquidBridge::configure(in); }), "moisture");
+}
+
+// Across a gap the force is the library's law at the contact's own radii: nominal (the cached
+// Willett coefficients), polydisperse (other radii) and a wall (R2 = ∞).
+TEST(MoistureEffects, GapForceUsesTheContactsRadii) {
+  const auto pair = models::LiquidBridge::configure(inputs(pebble(0.005), pebble(0.005)));
+  const auto wall = models::LiquidBridge::configure(inputs(pebble(0.005), wall_material("steel")));
+  const double gap = 2e-4;
+  const auto force = [&](const models::LiquidBridge::Params& p, double ri, double rj,
+                         bool at_wall) {
+    models::ContactKinematics k{};
+    k.overlap = -gap;
+    k.radius_i = ri;
+    k.radius_j = rj;
+    k.wall = at_wall;
+    models::LiquidBridge::State s{true, 0.0};
+    models::ContactResult r;
+    models::LiquidBridge::gap(k, p, s, r);
+    EXPECT_TRUE(r.holds_state);
+    return r.normal_cohesion;
+  };
+  const double v = eq5_volume(2680.0, 0.006, 0.005);
+  EXPECT_NEAR(force(pair, 0.006, 0.006, false) / moisture::willett_force(gap, v, 0.006, 0.006, {}),
+              1.0, 1e-12);
+  EXPECT_NEAR(force(pair, 0.005, 0.007, false) / moisture::willett_force(gap, v, 0.005, 0.007, {}),
+              1.0, 1e-12);
+  const double vw = wall_bridge_volume(2680.0, 0.006, 0.005);
+  EXPECT_NEAR(
+      force(wall, 0.006, 0.0, true) / moisture::willett_force(gap, vw, 0.006, kInfinity, {}), 1.0,
+      1e-12);
 }
