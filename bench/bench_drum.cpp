@@ -1,7 +1,7 @@
 // Benchmark: the cost of mesh contacts. 20 000 sand grains (5 mm, paper Table
 // 5–6: Hertz–Mindlin + rolling friction) in a tessellated drum (radius 0.15 m,
 // length 0.1 m, axis x, ≥ 50 000 triangles) turning at 10 rpm, against the
-// same lattice settled on an analytic floor in a box of five planes.
+// same grains in the same packing on an analytic floor in a box of five planes.
 // Prints one line per bed with particle-steps per second.
 // Usage: wetmix_bench_drum [particles=20000] [steps=300] [settle_s=0.01]
 //                          [facets=400] [rings=50] [threads=all]
@@ -93,16 +93,19 @@ core::Simulation make_engine(int threads) {
   return core::Simulation(mats, table, cfg);
 }
 
-// A cubic lattice (pitch 2.02 R) filling the drum from the bottom up, every
-// grain 0.01 R from the wall or its neighbours: contacts form within ~2 ms.
-void add_lattice(core::Simulation& sim, int count) {
-  const double pitch = 2.02 * kRadius, gap = 1.01 * kRadius, reach = kDrumRadius - gap;
+// A cubic lattice of touching grains (gaps of 0.5 µm; 10 µm from the drum's
+// circle, more than the 4.6 µm a 400-facet polygon cuts inside it) filling the
+// drum (round) or the box (y within the drum's width) from the bottom up: the
+// bed is loaded within the first steps.
+void add_lattice(core::Simulation& sim, int count, bool round) {
+  const double pitch = 2.0002 * kRadius, gap = kRadius + 1e-5, reach = kDrumRadius - gap;
   int added = 0;
   for (double z = -reach; z < reach && added < count; z += pitch)
     for (int j = 0; j * pitch <= reach && added < count; ++j)
       for (int side : {1, -1}) {
         const double y = side * j * pitch;
-        if ((j == 0 && side < 0) || y * y + z * z > reach * reach) continue;
+        const bool outside = round ? y * y + z * z > reach * reach : std::abs(y) > reach;
+        if ((j == 0 && side < 0) || outside) continue;
         for (double x = -kHalfLength + gap; x <= kHalfLength - gap && added < count; x += pitch) {
           sim.add_particle(Vec3(x, y, z), kRadius, 0);
           ++added;
@@ -159,11 +162,12 @@ int main(int argc, char** argv) {
     geometry::MeshScene scene(make_drum(o.facets, o.rings));
     const std::size_t triangles = scene.mesh().triangles.size();
     sim.add_wall(std::make_unique<core::MeshWall>("drum", 0, std::move(scene), turn));
-    add_lattice(sim, o.particles);
+    add_lattice(sim, o.particles, true);
     settle_and_measure(sim, o, "drum_mesh", triangles);
   }
   {
-    // The same lattice on a floor at the drum's bottom, walled in x and y.
+    // The same grains and packing as a block on a floor at the drum's bottom,
+    // walled in x and y (shallower: the box is wider than the drum's bottom).
     auto sim = make_engine(o.threads);
     sim.add_wall(
         std::make_unique<core::PlaneWall>("floor", 0, Vec3(0, 0, -kDrumRadius), Vec3::UnitZ()));
@@ -174,7 +178,7 @@ int main(int argc, char** argv) {
       sim.add_wall(
           std::make_unique<core::PlaneWall>("hi", 0, half * Vec3::Unit(axis), -Vec3::Unit(axis)));
     }
-    add_lattice(sim, o.particles);
+    add_lattice(sim, o.particles, false);
     settle_and_measure(sim, o, "drum_plane", 0);
   }
   return 0;
