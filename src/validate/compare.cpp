@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "case/case_spec.hpp"
@@ -46,17 +47,24 @@ moisture::RegimeTable regime_table(const Study& study, const std::string& materi
       "no regime table for '" + material + "' (the name must contain pebble or sand)");
 }
 
-void attach_regimes(Comparison& c, const Study& study, const casefile::CaseSpec& spec) {
-  if (!study.regime_material) return;
+// The regime table of study.regime_material, checked against the case before any run.
+std::optional<moisture::RegimeTable> regime_table_of(const Study& study,
+                                                     const casefile::CaseSpec& spec) {
+  if (!study.regime_material) return std::nullopt;
   const std::string& name = *study.regime_material;
-  const int m = spec.material_index(name);
-  if (m < 0)
+  if (spec.material_index(name) < 0)
     throw study_error(study, "study.regime_material", "no material '" + name + "' in the case");
-  const auto table = regime_table(study, name);
+  return regime_table(study, name);
+}
+
+void attach_regimes(Comparison& c, const Study& study, const casefile::CaseSpec& spec,
+                    const moisture::RegimeTable& table) {
+  const std::string& name = *study.regime_material;
   const std::string moisture_path = "materials." + name + ".moisture";
   for (auto& p : c.points) {
     if (p.pass) continue;
-    double moisture = spec.materials[static_cast<std::size_t>(m)].moisture.value;
+    double moisture =
+        spec.materials[static_cast<std::size_t>(spec.material_index(name))].moisture.value;
     for (std::size_t k = 0; k < study.conditions.size(); ++k)
       if (study.conditions[k].case_path == moisture_path) moisture = p.point.condition_values[k];
     p.regime = std::string(moisture::to_string(moisture::bridge_regime(moisture, table)));
@@ -111,12 +119,13 @@ CompareResult compare(const Study& study, int jobs, const std::filesystem::path&
   const auto points = read_measurements(study.measurements, columns, study.value_column);
   const casefile::CaseSpec spec = casefile::load_case(study.case_file, study.fixed);
   r.model = describe_model(spec);
+  const auto regimes = regime_table_of(study, spec);
   const auto wetmix = find_wetmix();
   auto runs = plan_runs(study, points, r.output_dir, hex16(file_hash(wetmix)));
   r.runs_total = static_cast<int>(runs.size());
   r.runs_executed = execute_runs(study, runs, wetmix, jobs);
   r.comparison = collect(study, points, runs);
-  attach_regimes(r.comparison, study, spec);
+  if (regimes) attach_regimes(r.comparison, study, spec, *regimes);
   if (study.peer) attach_peer_values(r.comparison, *study.peer, study.peer_column);
   write_outputs(study, r);
   return r;

@@ -48,7 +48,8 @@ int CsvTable::column_index(const std::string& name) const {
 
 std::vector<double> CsvTable::column(const std::string& name) const {
   const int j = column_index(name);
-  if (j < 0) throw casefile::InputError(file.string(), 1, name, "no such column in the header");
+  if (j < 0)
+    throw casefile::InputError(file.string(), header_line, name, "no such column in the header");
   std::vector<double> values;
   for (const auto& row : rows) values.push_back(row[static_cast<std::size_t>(j)]);
   return values;
@@ -68,6 +69,7 @@ CsvTable read_csv(const std::filesystem::path& file) {
     auto cells = split_csv_line(cleaned);
     if (table.columns.empty()) {
       table.columns = std::move(cells);
+      table.header_line = line;
       continue;
     }
     if (cells.size() != table.columns.size())

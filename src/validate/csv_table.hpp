@@ -10,6 +10,7 @@ namespace wetmix::validate {
 struct CsvTable {
   std::filesystem::path file;
   std::vector<std::string> columns;
+  int header_line = 0;                    // the file line of the header row
   std::vector<std::vector<double>> rows;  // rows[i][j] is column j of data row i
   std::vector<int> row_lines;             // the file line of each data row (1-based)
 

@@ -16,7 +16,8 @@ std::vector<int> repeat_columns(const CsvTable& table) {
 int require_column(const CsvTable& table, const std::string& name, const std::string& why) {
   const int j = table.column_index(name);
   if (j < 0)
-    throw casefile::InputError(table.file.string(), 1, name, "no such column (" + why + ")");
+    throw casefile::InputError(table.file.string(), table.header_line, name,
+                               "no such column (" + why + ")");
   return j;
 }
 

@@ -20,7 +20,7 @@ void attach_peer_values(Comparison& comparison, const std::filesystem::path& fil
   const CsvTable peer = read_csv(file);
   const int value_j = peer.column_index(value_column);
   if (value_j < 0)
-    throw casefile::InputError(file.string(), 1, value_column,
+    throw casefile::InputError(file.string(), peer.header_line, value_column,
                                "no such column (study.peer_column)");
   if (comparison.points.empty()) return;
   std::vector<std::pair<int, std::string>> shared;  // peer column index, name
@@ -29,7 +29,7 @@ void attach_peer_values(Comparison& comparison, const std::filesystem::path& fil
         comparison.points[0].point.cells.contains(peer.columns[j]))
       shared.emplace_back(static_cast<int>(j), peer.columns[j]);
   if (shared.empty())
-    throw casefile::InputError(file.string(), 1, value_column,
+    throw casefile::InputError(file.string(), peer.header_line, value_column,
                                "the peer table shares no column with the measurements");
   for (auto& p : comparison.points) {
     for (const auto& row : peer.rows) {

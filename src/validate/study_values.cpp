@@ -64,8 +64,28 @@ void StudyReader::reject_unknown(std::initializer_list<std::string_view> known,
 }
 
 std::string override_value_text(const toml::node& node) {
+  // Numbers in their shortest round-trip form, strings in basic-string quotes (TOML v1.0).
   if (const auto* f = node.as_floating_point()) return fmt::format("{}", f->get());
-  std::ostringstream out;  // toml++ writes strings quoted, arrays and tables inline
+  if (const auto* s = node.as_string()) {
+    std::string out = "\"";
+    for (char c : s->get())
+      out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    return out + "\"";
+  }
+  if (const auto* a = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i)
+      out += (i ? ", " : "") + override_value_text(*a->get(i));
+    return out + "]";
+  }
+  if (const auto* t = node.as_table()) {
+    std::string out = "{";
+    for (const auto& [key, value] : *t)
+      out += (out.size() > 1 ? ", " : " ") + std::string(key.str()) + " = " +
+             override_value_text(value);
+    return out + " }";
+  }
+  std::ostringstream out;  // integers, booleans, dates
   node.visit([&out](const auto& value) { out << value; });
   return out.str();
 }

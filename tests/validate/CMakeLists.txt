@@ -1,0 +1,16 @@
+# Unit tests of the study library (no wetmix runs), then compare over the bounce study when the
+# wetmix executable is part of the build.
+wetmix_test(validate_unit_tests
+  SOURCES statistics_test.cpp measurements_test.cpp study_test.cpp run_cache_test.cpp
+          ledger_test.cpp
+  LIBS wetmix_validate wetmix_case
+  LABELS unit validate)
+
+if(TARGET wetmix)
+  wetmix_test(validate_compare_tests
+    SOURCES compare_test.cpp
+    LIBS wetmix_validate
+    LABELS integration validate)
+  target_compile_definitions(validate_compare_tests PRIVATE WETMIX_EXE="$<TARGET_FILE:wetmix>")
+  add_dependencies(validate_compare_tests wetmix)
+endif()
