@@ -9,10 +9,14 @@ using casefile::Value;
 
 nlohmann::json to_json(const Value& v) {
   switch (v.kind) {
-    case Value::Kind::boolean: return v.boolean;
-    case Value::Kind::integer: return v.integer;
-    case Value::Kind::real: return v.real;
-    case Value::Kind::string: return v.text;
+    case Value::Kind::boolean:
+      return v.boolean;
+    case Value::Kind::integer:
+      return v.integer;
+    case Value::Kind::real:
+      return v.real;
+    case Value::Kind::string:
+      return v.text;
     case Value::Kind::array: {
       nlohmann::json a = nlohmann::json::array();
       for (const auto& item : v.items) a.push_back(to_json(item));
@@ -35,10 +39,18 @@ AnalysisRunner::AnalysisRunner(const casefile::CaseSpec& spec) : spec_(spec) {
     for (const auto& [key, value] : a.options) e.options[key] = to_json(value);
     try {  // parse once to report bad options before the run starts
       switch (e.type) {
-        case casefile::AnalysisType::angle_of_repose: analysis::angle_of_repose_options(e.options, material_names_); break;
-        case casefile::AnalysisType::sampler_smh: analysis::sampler_options(e.options, material_names_); break;
-        case casefile::AnalysisType::mixing_index: analysis::mixing_index_options(e.options, material_names_); break;
-        case casefile::AnalysisType::kinetic_energy: analysis::kinetic_energy_options(e.options); break;
+        case casefile::AnalysisType::angle_of_repose:
+          analysis::angle_of_repose_options(e.options, material_names_);
+          break;
+        case casefile::AnalysisType::sampler_smh:
+          analysis::sampler_options(e.options, material_names_);
+          break;
+        case casefile::AnalysisType::mixing_index:
+          analysis::mixing_index_options(e.options, material_names_);
+          break;
+        case casefile::AnalysisType::kinetic_energy:
+          analysis::kinetic_energy_options(e.options);
+          break;
       }
     } catch (const analysis::InputError& err) {
       throw spec.error_at(a.line, "analysis[" + e.name + "]." + err.key(), err.message());
@@ -52,17 +64,20 @@ nlohmann::json AnalysisRunner::evaluate(const Entry& e, const core::ParticleStor
   nlohmann::json out;
   switch (e.type) {
     case casefile::AnalysisType::angle_of_repose:
-      out = analysis::angle_of_repose(arrays, analysis::angle_of_repose_options(e.options, material_names_));
+      out = analysis::angle_of_repose(
+          arrays, analysis::angle_of_repose_options(e.options, material_names_));
       break;
     case casefile::AnalysisType::sampler_smh:
       out = analysis::sampler_smh(arrays, analysis::sampler_options(e.options, material_names_));
       break;
     case casefile::AnalysisType::mixing_index:
-      out = analysis::mixing_index(arrays, analysis::mixing_index_options(e.options, material_names_));
+      out = analysis::mixing_index(arrays,
+                                   analysis::mixing_index_options(e.options, material_names_));
       break;
     case casefile::AnalysisType::kinetic_energy: {
       const analysis::MotionArrays motion{p.velocity, p.omega, p.mass, p.radius};
-      out = analysis::summary_json(analysis::kinetic_energy(motion), analysis::kinetic_energy_options(e.options));
+      out = analysis::summary_json(analysis::kinetic_energy(motion),
+                                   analysis::kinetic_energy_options(e.options));
       break;
     }
   }
@@ -78,11 +93,11 @@ void AnalysisRunner::on_frame(double time, const core::ParticleStore& p) {
   }
 }
 
-nlohmann::json AnalysisRunner::finish(double time, const core::ParticleStore& p) {
+nlohmann::json AnalysisRunner::finish(double time, const core::ParticleStore& p, bool new_frame) {
+  if (new_frame) on_frame(time, p);  // the final state closes every series
   nlohmann::json out = nlohmann::json::object();
   for (const auto& e : entries_) {
     if (e.every_frame) {
-      on_frame(time, p);  // the final state closes every series
       out[e.name] = series_[e.name]["value"].back();
       out[e.name]["series"] = series_[e.name];
     } else {

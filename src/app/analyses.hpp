@@ -20,7 +20,8 @@ class AnalysisRunner {
   explicit AnalysisRunner(const casefile::CaseSpec& spec);
   void on_frame(double time, const core::ParticleStore& particles);
   // Results of every analysis under its name; series as {time: [...], value: [...]}.
-  nlohmann::json finish(double time, const core::ParticleStore& particles);
+  // `new_frame`: the final state is not yet in the series (no frame at this step).
+  nlohmann::json finish(double time, const core::ParticleStore& particles, bool new_frame);
   nlohmann::json series() const { return series_; }
   void restore_series(nlohmann::json s) { series_ = std::move(s); }
 

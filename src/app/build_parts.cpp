@@ -71,7 +71,8 @@ geometry::MotionTimeline motion_of(const casefile::CaseSpec& spec, const casefil
           break;
       }
     } catch (const geometry::MotionError& e) {
-      throw spec.error_at(m.line, fmt::format("bodies[{}].motion.{}", body.name.value, e.key), e.what());
+      throw spec.error_at(m.line, fmt::format("bodies[{}].motion.{}", body.name.value, e.key),
+                          e.what());
     }
   }
   return timeline;
@@ -81,7 +82,8 @@ std::vector<core::Material> make_materials(const casefile::CaseSpec& spec, const
   std::vector<double> sum(spec.materials.size(), 0.0), count(spec.materials.size(), 0.0);
   for (const auto& f : fills.fills())
     for (double d : f.diameters) sum[f.material] += 0.5 * d, count[f.material] += 1;
-  for (const auto& p : spec.particles) sum[p.material_index] += 0.5 * p.diameter, count[p.material_index] += 1;
+  for (const auto& p : spec.particles)
+    sum[p.material_index] += 0.5 * p.diameter, count[p.material_index] += 1;
   std::vector<core::Material> out;
   for (std::size_t k = 0; k < spec.materials.size(); ++k) {
     const auto& m = spec.materials[k];
@@ -131,8 +133,10 @@ core::PairTable make_pair_table(const casefile::CaseSpec& spec,
       else
         v.numbers["cohesion_energy_density"] = it->cohesion_energy_density.value.joule_per_m3;
       for (const auto& [key, value] : it->extra) {
-        if (value.is_number()) v.numbers[key] = value.number();
-        else v.strings[key] = option_text(value);
+        if (value.is_number())
+          v.numbers[key] = value.number();
+        else
+          v.strings[key] = option_text(value);
       }
       return v;
     });
@@ -165,8 +169,8 @@ void choose_time_step(const casefile::CaseSpec& spec, const std::vector<core::Ma
   const auto& ts = spec.simulation.timestep.value;
   cfg.dt = ts ? *ts : spec.simulation.rayleigh_fraction.value * out.rayleigh_time;
   if (cfg.dt > 0.4 * out.rayleigh_time)
-    out.warnings.push_back(fmt::format("time step {:.3g} s exceeds 0.4 of the Rayleigh time {:.3g} s",
-                                       cfg.dt, out.rayleigh_time));
+    out.warnings.push_back(fmt::format(
+        "time step {:.3g} s exceeds 0.4 of the Rayleigh time {:.3g} s", cfg.dt, out.rayleigh_time));
   // Hertz contact time of two such particles at a characteristic impact speed.
   const double speed = std::max(1.0, std::sqrt(2.0 * cfg.gravity.norm() * 0.5));
   const double m = p.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;

@@ -28,11 +28,12 @@ RunSetup build_run(const casefile::CaseSpec& spec, int threads, bool add_particl
     const auto pose = motions[body].pose(0.0);
     Eigen::AlignedBox3d box;
     const auto b = scenes[body].bounds();
-    for (int c = 0; c < 8; ++c) box.extend(pose.apply(b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))));
+    for (int c = 0; c < 8; ++c)
+      box.extend(pose.apply(b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c))));
     return box;
   };
-  out.fills = std::make_unique<FillPlan>(spec, static_cast<std::uint64_t>(spec.simulation.seed.value),
-                                         inside, bounds);
+  out.fills = std::make_unique<FillPlan>(
+      spec, static_cast<std::uint64_t>(spec.simulation.seed.value), inside, bounds);
 
   std::vector<core::Material> materials = make_materials(spec, *out.fills);
   core::PairTable table = make_pair_table(spec, materials);
@@ -42,20 +43,24 @@ RunSetup build_run(const casefile::CaseSpec& spec, int threads, bool add_particl
   cfg.skin = spec.simulation.skin.value;
   cfg.threads = threads > 0 ? threads : spec.simulation.threads.value;
   if (cfg.threads <= 0) cfg.threads = omp_get_max_threads();
-  if (spec.simulation.domain) cfg.domain = Eigen::AlignedBox3d(spec.simulation.domain->value.min, spec.simulation.domain->value.max);
+  if (spec.simulation.domain)
+    cfg.domain =
+        Eigen::AlignedBox3d(spec.simulation.domain->value.min, spec.simulation.domain->value.max);
   choose_time_step(spec, materials, table, *out.fills, cfg, out);
 
   out.sim = std::make_unique<core::Simulation>(materials, std::move(table), cfg);
   for (const auto& w : spec.walls)
-    out.sim->add_wall(std::make_unique<core::PlaneWall>(w.name.value, w.material_index, w.point.value,
-                                                        w.normal.value));
+    out.sim->add_wall(std::make_unique<core::PlaneWall>(w.name.value, w.material_index,
+                                                        w.point.value, w.normal.value));
   for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
     const auto& body = spec.bodies[b];
     out.body_walls.push_back(out.sim->add_wall(std::make_unique<core::MeshWall>(
         body.name.value, body.material_index, std::move(scenes[b]), std::move(motions[b]))));
   }
   for (const auto& p : spec.particles)
-    if (add_particles) out.sim->add_particle(p.position, 0.5 * p.diameter, p.material_index, p.velocity, p.angular_velocity);
+    if (add_particles)
+      out.sim->add_particle(p.position, 0.5 * p.diameter, p.material_index, p.velocity,
+                            p.angular_velocity);
   return out;
 }
 

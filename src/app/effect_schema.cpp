@@ -53,13 +53,14 @@ casefile::EffectSchema effect_schema() {
 std::string describe_effects() {
   std::string out;
   for (const auto& info : models::effect_infos()) {
-    out += fmt::format("{}{}\n  {}\n  equations: {}\n", info.name, info.base_model ? " (base model)" : "",
-                       info.summary, info.equations);
+    out += fmt::format("{}{}\n  {}\n  equations: {}\n", info.name,
+                       info.base_model ? " (base model)" : "", info.summary, info.equations);
     for (const auto& p : info.parameters)
-      out += fmt::format("  parameter {:<26} [{}] default {:g}, range [{:g}, {:g}], prior {:g} ± {:g}{}{}\n",
-                         p.key, p.unit, p.default_value, p.min, p.max, p.prior_mean, p.prior_sd,
-                         p.log_scale ? ", log scale" : "",
-                         p.accepts_from_moisture ? ", or \"from_moisture\"" : "");
+      out += fmt::format(
+          "  parameter {:<26} [{}] default {:g}, range [{:g}, {:g}], prior {:g} ± {:g}{}{}\n",
+          p.key, p.unit, p.default_value, p.min, p.max, p.prior_mean, p.prior_sd,
+          p.log_scale ? ", log scale" : "",
+          p.accepts_from_moisture ? ", or \"from_moisture\"" : "");
     for (const auto& o : info.options)
       out += fmt::format("  option    {:<26} one of {{{}}}, default {}: {}\n", o.key,
                          fmt::join(o.choices, ", "), o.default_value, o.description);

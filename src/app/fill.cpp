@@ -1,8 +1,9 @@
 #include "app/fill.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <unordered_map>
 
 namespace wetmix::app {
@@ -28,9 +29,9 @@ FillPlan::FillPlan(const casefile::CaseSpec& spec, std::uint64_t seed,
     const double d_max = *std::max_element(p.diameters.begin(), p.diameters.end());
     const auto& region = fs.region.value;
     const int body = region.body_index;
-    p.sites = region_sites(region, 0.5 * d_max, 1.05 * d_max,
-                           [&](const Vec3& x) { return inside(body, x); },
-                           body >= 0 ? body_bounds(body) : Eigen::AlignedBox3d());
+    p.sites = region_sites(
+        region, 0.5 * d_max, 1.05 * d_max, [&](const Vec3& x) { return inside(body, x); },
+        body >= 0 ? body_bounds(body) : Eigen::AlignedBox3d());
     if (p.sites.size() < p.diameters.size())
       throw spec.error_at(fs.region.line, fmt::format("fill[{}].region", p.name),
                           fmt::format("holds at most {} particles of diameter {:g} m on a loose "
@@ -73,7 +74,8 @@ struct OccupancyGrid {
 bool touches_wall(const core::Simulation& sim, const Vec3& x, double r) {
   core::WallHit hit[core::Simulation::kWallSlots];
   for (const auto& w : sim.walls())
-    if (w->may_touch(x, r) && w->find(x, r, 0.0, hit, core::Simulation::kWallSlots) > 0) return true;
+    if (w->may_touch(x, r) && w->find(x, r, 0.0, hit, core::Simulation::kWallSlots) > 0)
+      return true;
   return false;
 }
 
@@ -84,7 +86,8 @@ std::size_t FillPlan::insert_due(core::Simulation& sim, double t, const casefile
   for (auto& f : fills_) {
     if (f.done() || t + 1e-12 < f.start) continue;
     const std::size_t due =
-        f.rate > 0.0 ? std::min(f.diameters.size(), static_cast<std::size_t>(std::floor(f.rate * (t - f.start))) + 1)
+        f.rate > 0.0 ? std::min(f.diameters.size(),
+                                static_cast<std::size_t>(std::floor(f.rate * (t - f.start))) + 1)
                      : f.diameters.size();
     if (due <= f.placed) continue;
     double d_max = 0.0;

@@ -23,7 +23,8 @@ std::vector<double> sample_diameters(const casefile::SizeDistribution& d, std::i
 // Lattice sites inside a region where a sphere of radius r fits; `inside`
 // answers for "inside body" regions.
 std::vector<core::Vec3> region_sites(const casefile::RegionSpec& region, double radius,
-                                     double pitch, const std::function<bool(const core::Vec3&)>& inside,
+                                     double pitch,
+                                     const std::function<bool(const core::Vec3&)>& inside,
                                      const Eigen::AlignedBox3d& body_bounds);
 
 struct PendingFill {

@@ -91,7 +91,8 @@ std::vector<Vec3> region_sites(const casefile::RegionSpec& region, double r, dou
   std::vector<Vec3> out;
   switch (region.type) {
     case casefile::RegionType::box:
-      box_sites(region.box.min, region.box.max, r, pitch, [](const Vec3&) { return true; }, out);
+      box_sites(
+          region.box.min, region.box.max, r, pitch, [](const Vec3&) { return true; }, out);
       break;
     case casefile::RegionType::cylinder: {
       const Vec3 axis = region.axis.normalized();
@@ -100,7 +101,8 @@ std::vector<Vec3> region_sites(const casefile::RegionSpec& region, double r, dou
       for (double h = r; h <= region.height - r + 1e-12; h += pitch)
         for (double a = -reach; a <= reach + 1e-12; a += pitch)
           for (double b = -reach; b <= reach + 1e-12; b += pitch)
-            if (a * a + b * b <= reach * reach) out.push_back(region.base + h * axis + a * u + b * v);
+            if (a * a + b * b <= reach * reach)
+              out.push_back(region.base + h * axis + a * u + b * v);
       break;
     }
     case casefile::RegionType::inside: {

@@ -24,9 +24,12 @@ namespace {
 
 std::string color_name(casefile::ColorBy c) {
   switch (c) {
-    case casefile::ColorBy::speed: return "speed";
-    case casefile::ColorBy::moisture: return "moisture";
-    default: return "material";
+    case casefile::ColorBy::speed:
+      return "speed";
+    case casefile::ColorBy::moisture:
+      return "moisture";
+    default:
+      return "material";
   }
 }
 
@@ -37,7 +40,8 @@ Eigen::Matrix4d matrix_of(const geometry::Pose& pose) {
   return m;
 }
 
-render::MeshDraw mesh_draw(const geometry::TriangleMesh& mesh, const geometry::Pose& pose, float opacity) {
+render::MeshDraw mesh_draw(const geometry::TriangleMesh& mesh, const geometry::Pose& pose,
+                           float opacity) {
   render::MeshDraw d;
   for (const auto& v : mesh.vertices) d.vertices.push_back(v.cast<float>());
   d.triangles.assign(mesh.triangles.begin(), mesh.triangles.end());
@@ -48,7 +52,8 @@ render::MeshDraw mesh_draw(const geometry::TriangleMesh& mesh, const geometry::P
 
 }  // namespace
 
-FrameRenderer::FrameRenderer(const casefile::CaseSpec& spec, std::vector<geometry::TriangleMesh> meshes,
+FrameRenderer::FrameRenderer(const casefile::CaseSpec& spec,
+                             std::vector<geometry::TriangleMesh> meshes,
                              const RenderChoices& choices)
     : spec_(spec), meshes_(std::move(meshes)) {
   const auto& r = spec.render;
@@ -85,15 +90,18 @@ void FrameRenderer::render(const FrameData& f, const std::filesystem::path& png)
     scene.meshes.push_back(mesh_draw(meshes_[b], f.body_poses[b], opacity));
   if (spec_.render.cut_plane) {
     const auto& cp = spec_.render.cut_plane->value;
-    scene.cut_plane = Eigen::Vector4d(cp.normal.x(), cp.normal.y(), cp.normal.z(), -cp.normal.dot(cp.point));
+    scene.cut_plane =
+        Eigen::Vector4d(cp.normal.x(), cp.normal.y(), cp.normal.z(), -cp.normal.dot(cp.point));
   }
   scene.caption = render::time_stamp(f.time);
   const Eigen::AlignedBox3d bounds = render::scene_bounds(scene);
   scene.scale_bar_m = std::pow(10.0, std::floor(std::log10(0.3 * bounds.diagonal().maxCoeff())));
   render::Camera camera;
   const auto& cs = spec_.render.camera.value;
-  if (!camera_.empty()) camera = render::camera_preset(camera_, bounds);
-  else camera = render::Camera{cs.eye, cs.target, cs.up, cs.fov_deg > 0 ? cs.fov_deg : 35.0};
+  if (!camera_.empty())
+    camera = render::camera_preset(camera_, bounds);
+  else
+    camera = render::Camera{cs.eye, cs.target, cs.up, cs.fov_deg > 0 ? cs.fov_deg : 35.0};
   render::write_png(png, renderer_->render(scene, camera));
 }
 

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   auto* run_cmd = cli.add_subcommand("run", "run a case");
   run_cmd->add_option("case", run.case_file, "case.toml")->required();
   run_cmd->add_option("--set", run.overrides, "override PATH=VALUE (repeatable)");
-  run_cmd->add_option("--output", output, "output directory (default: the case's [output] directory)");
+  run_cmd->add_option("--output", output,
+                      "output directory (default: the case's [output] directory)");
   run_cmd->add_flag("--resume", run.resume, "continue from OUTPUT/checkpoint.h5");
   run_cmd->add_option("--threads", run.threads, "threads (default: the case's)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress lines");

@@ -74,7 +74,8 @@ int render_command(const RenderOptions& opt) {
       for (const auto& b : spec.bodies) {
         auto it = f.bodies.find(b.name.value);
         geometry::Pose pose;
-        if (it != f.bodies.end()) pose = geometry::Pose{it->second.rotation, it->second.translation};
+        if (it != f.bodies.end())
+          pose = geometry::Pose{it->second.rotation, it->second.translation};
         frame.body_poses.push_back(pose);
       }
       renderer.render(frame, out / render::frame_file_name(written++));
@@ -82,10 +83,13 @@ int render_command(const RenderOptions& opt) {
     std::fprintf(stderr, "wetmix render: %d frames in %s\n", written, out.c_str());
     if (opt.video) {
       if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
-        std::fprintf(stderr, "wetmix render: ffmpeg is not installed; wrote the PNG sequence only\n");
+        std::fprintf(stderr,
+                     "wetmix render: ffmpeg is not installed; wrote the PNG sequence only\n");
       } else {
-        const auto cmd = fmt::format("ffmpeg -y -loglevel error -framerate 25 -i '{}/frame_%05d.png' "
-                                     "-pix_fmt yuv420p '{}/video.mp4'", out.string(), out.string());
+        const auto cmd = fmt::format(
+            "ffmpeg -y -loglevel error -framerate 25 -i '{}/frame_%05d.png' "
+            "-pix_fmt yuv420p '{}/video.mp4'",
+            out.string(), out.string());
         if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "wetmix render: ffmpeg failed\n");
       }
     }

@@ -20,13 +20,16 @@ namespace wetmix::app {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
-void on_signal(int sig) { g_signal = sig; }
+void on_signal(int sig) {
+  g_signal = sig;
+}
 
 using Clock = std::chrono::steady_clock;
 
 std::string hms(double s) {
   const auto t = static_cast<long>(s);
-  return t >= 3600 ? fmt::format("{}h{:02}m", t / 3600, t / 60 % 60) : fmt::format("{}m{:02}s", t / 60, t % 60);
+  return t >= 3600 ? fmt::format("{}h{:02}m", t / 3600, t / 60 % 60)
+                   : fmt::format("{}m{:02}s", t / 60, t % 60);
 }
 
 struct Progress {
@@ -40,7 +43,8 @@ struct Progress {
     const double rate = (sim.step_count() - last_steps) / dt_wall;
     const double left = (duration - sim.time()) / sim.dt() / std::max(rate, 1e-9);
     std::fprintf(stderr, "t = %.4f / %.4f s  %8.0f steps/s  %zu particles  %zu contacts  left %s\n",
-                 sim.time(), duration, rate, sim.particles().size(), sim.contact_count(), hms(left).c_str());
+                 sim.time(), duration, rate, sim.particles().size(), sim.contact_count(),
+                 hms(left).c_str());
     last = now;
     last_steps = sim.step_count();
   }
@@ -51,10 +55,14 @@ bool frame_due(const casefile::CaseSpec& spec, const core::Simulation& sim, cons
   return sim.time() + 0.5 * sim.dt() >= st.next_output;
 }
 
-void advance_frame_clock(const casefile::CaseSpec& spec, const core::Simulation& sim, RunState& st) {
+void advance_frame_clock(const casefile::CaseSpec& spec, const core::Simulation& sim,
+                         RunState& st) {
   ++st.frame;
-  if (spec.output.every_steps) st.next_output_step = sim.step_count() + spec.output.every_steps->value;
-  else st.next_output += spec.output.every ? spec.output.every->value : spec.simulation.duration.value;
+  st.last_frame_step = sim.step_count();
+  if (spec.output.every_steps)
+    st.next_output_step = sim.step_count() + spec.output.every_steps->value;
+  else
+    st.next_output += spec.output.every ? spec.output.every->value : spec.simulation.duration.value;
 }
 
 bool settled(const casefile::CaseSpec& spec, const core::Simulation& sim) {
@@ -63,8 +71,10 @@ bool settled(const casefile::CaseSpec& spec, const core::Simulation& sim) {
   return sim.kinetic_energy() / sim.particles().size() < s->kinetic_energy_per_particle.value;
 }
 
+// `wall` is the total wall time (resumed runs included), `own_wall` this process's.
 nlohmann::json summary_of(const core::Simulation& sim, const RunSetup& setup, const RunState& st,
-                          double wall, nlohmann::json analyses, const std::string& status) {
+                          double wall, double own_wall, nlohmann::json analyses,
+                          const std::string& status) {
   nlohmann::json j = std::move(analyses);
   j["status"] = status;
   j["time"] = sim.time();
@@ -74,7 +84,6 @@ nlohmann::json summary_of(const core::Simulation& sim, const RunSetup& setup, co
   j["particles"] = sim.particles().size();
   j["wall_time_s"] = wall;
   const double steps = static_cast<double>(sim.step_count() - st.steps_at_start);
-  const double own_wall = wall - st.wall_seconds;
   j["particle_steps_per_s"] = own_wall > 0 ? steps * sim.particles().size() / own_wall : 0.0;
   j["warnings"] = setup.warnings;
   j["kinetic_energy_J"] = sim.kinetic_energy();
@@ -88,9 +97,11 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
   Progress progress;
   progress.quiet = quiet;
   progress.last_steps = sim.step_count();
-  const auto wall = [&] {
-    return st.wall_seconds + std::chrono::duration<double>(Clock::now() - progress.start).count();
+  const double wall_before = st.wall_seconds;
+  const auto own_wall = [&] {
+    return std::chrono::duration<double>(Clock::now() - progress.start).count();
   };
+  const auto wall = [&] { return wall_before + own_wall(); };
   std::string status = "completed";
   try {
     while (sim.time() < duration - 0.5 * sim.dt()) {
@@ -112,7 +123,7 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
     st.fill_progress = setup.fills->progress();
     st.analysis_series = analyses.series();
     out.checkpoint(sim, st);
-    out.summary(summary_of(sim, setup, st, wall(), nlohmann::json::object(), "failed"));
+    out.summary(summary_of(sim, setup, st, wall(), own_wall(), nlohmann::json::object(), "failed"));
     out.close();
     std::fprintf(stderr, "wetmix: run failed: %s; checkpoint written to %s\n", e.what(),
                  (out.directory() / "checkpoint.h5").c_str());
@@ -128,13 +139,17 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
                  static_cast<int>(g_signal), sim.time());
     return 128 + g_signal;
   }
-  out.frame(sim, st.frame);  // the final state is always a frame
-  ++st.frame;
-  nlohmann::json results = analyses.finish(sim.time(), sim.particles());
+  // The final state is always a frame (unless the last step just wrote one).
+  const bool frame_written = st.frame > 0 && st.last_frame_step == sim.step_count();
+  if (!frame_written) {
+    out.frame(sim, st.frame);
+    ++st.frame;
+  }
+  nlohmann::json results = analyses.finish(sim.time(), sim.particles(), !frame_written);
   st.analysis_series = analyses.series();
   st.wall_seconds = wall();
   out.checkpoint(sim, st);
-  out.summary(summary_of(sim, setup, st, st.wall_seconds, std::move(results), status));
+  out.summary(summary_of(sim, setup, st, st.wall_seconds, own_wall(), std::move(results), status));
   out.close();
   return 0;
 }
@@ -143,7 +158,8 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
 
 int run_case(const RunOptions& opt) {
   try {
-    const casefile::CaseSpec spec = casefile::load_case(opt.case_file, opt.overrides, effect_schema());
+    const casefile::CaseSpec spec =
+        casefile::load_case(opt.case_file, opt.overrides, effect_schema());
     RunSetup setup = build_run(spec, opt.threads, !opt.resume);
     for (const auto& w : setup.warnings) std::fprintf(stderr, "wetmix: warning: %s\n", w.c_str());
     AnalysisRunner analyses(spec);
@@ -152,7 +168,8 @@ int run_case(const RunOptions& opt) {
     RunState st;
     if (opt.resume) {
       if (!out.resume(*setup.sim, st)) {
-        std::fprintf(stderr, "wetmix: %s: no checkpoint to resume from\n", (dir / "checkpoint.h5").c_str());
+        std::fprintf(stderr, "wetmix: %s: no checkpoint to resume from\n",
+                     (dir / "checkpoint.h5").c_str());
         return 2;
       }
       setup.fills->restore(st.fill_progress);

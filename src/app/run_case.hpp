@@ -14,8 +14,8 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set PATH=VALUE
   std::optional<std::filesystem::path> output;
   bool resume = false;
-  int threads = 0;      // 0: the case's [simulation] threads
-  bool quiet = false;   // no progress lines
+  int threads = 0;     // 0: the case's [simulation] threads
+  bool quiet = false;  // no progress lines
 };
 
 // Exit code: 0 done, 1 failed run (after a checkpoint), 2 bad input, 130/143 on

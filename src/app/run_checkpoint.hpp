@@ -11,7 +11,7 @@
 namespace wetmix::app {
 
 void save_run_checkpoint(const std::filesystem::path& path, const casefile::CaseSpec& spec,
-                         const core::Simulation& sim, const RunState& state);
+                         core::Simulation& sim, const RunState& state);
 // Restores into a simulation built from the same case with no particles yet.
 void load_run_checkpoint(const std::filesystem::path& path, const casefile::CaseSpec& spec,
                          core::Simulation& sim, RunState& state);

@@ -22,18 +22,21 @@ struct RunOutputs::Impl {
 
   std::vector<const core::MeshWall*> bodies(const core::Simulation& sim) const {
     std::vector<const core::MeshWall*> out;
-    for (int w : setup.body_walls) out.push_back(dynamic_cast<const core::MeshWall*>(sim.walls()[w].get()));
+    for (int w : setup.body_walls)
+      out.push_back(dynamic_cast<const core::MeshWall*>(sim.walls()[w].get()));
     return out;
   }
   std::vector<io::BodyPose> poses(const core::Simulation& sim) const {
     std::vector<io::BodyPose> out;
-    for (const auto* b : bodies(sim)) out.push_back({b->name(), b->pose().rotation, b->pose().translation});
+    for (const auto* b : bodies(sim))
+      out.push_back({b->name(), b->pose().rotation, b->pose().translation});
     return out;
   }
 };
 
 RunOutputs::RunOutputs(const casefile::CaseSpec& spec, fs::path dir, const RunSetup& setup)
-    : impl_(std::make_unique<Impl>(Impl{spec, setup, std::nullopt, nullptr, 1})), dir_(std::move(dir)) {
+    : impl_(std::make_unique<Impl>(Impl{spec, setup, std::nullopt, nullptr, 1})),
+      dir_(std::move(dir)) {
   fs::create_directories(dir_);
   if (spec.render.enabled.value) {
     std::vector<geometry::TriangleMesh> meshes;
@@ -72,16 +75,19 @@ void RunOutputs::frame(const core::Simulation& sim, std::int64_t index) {
   if (impl_->renderer && index % impl_->render_every == 0) {
     std::vector<geometry::Pose> body_poses;
     for (const auto* b : impl_->bodies(sim)) body_poses.push_back(b->pose());
-    impl_->renderer->render(frame_of(sim.particles(), sim.time(), std::move(body_poses)),
-                            dir_ / "frames" / render::frame_file_name(static_cast<int>(index / impl_->render_every)));
+    impl_->renderer->render(
+        frame_of(sim.particles(), sim.time(), std::move(body_poses)),
+        dir_ / "frames" / render::frame_file_name(static_cast<int>(index / impl_->render_every)));
   }
 }
 
-void RunOutputs::checkpoint(const core::Simulation& sim, const RunState& state) {
+void RunOutputs::checkpoint(core::Simulation& sim, const RunState& state) {
   save_run_checkpoint(dir_ / "checkpoint.h5", impl_->spec, sim, state);
 }
 
-void RunOutputs::summary(const nlohmann::json& summary) { io::write_summary_json(dir_ / "summary.json", summary); }
+void RunOutputs::summary(const nlohmann::json& summary) {
+  io::write_summary_json(dir_ / "summary.json", summary);
+}
 
 void RunOutputs::close() {
   if (impl_->writer) impl_->writer->close();

@@ -19,7 +19,7 @@ class RunOutputs {
   // Continues the files of an interrupted run; returns false when there is no checkpoint.
   bool resume(core::Simulation& sim, RunState& state);
   void frame(const core::Simulation& sim, std::int64_t index);
-  void checkpoint(const core::Simulation& sim, const RunState& state);
+  void checkpoint(core::Simulation& sim, const RunState& state);
   void summary(const nlohmann::json& summary);
   void close();
   const std::filesystem::path& directory() const { return dir_; }
