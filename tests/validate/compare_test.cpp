@@ -7,11 +7,14 @@
 #include "validate/compare.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "validate/ledger.hpp"
 
@@ -22,12 +25,18 @@ namespace {
 
 constexpr double kG = 9.81, kV0 = 1.0, kGap = 0.001, kDuration = 0.004, kTolerance = 0.1;
 
-// Closed form with gravity and an instantaneous impact: impact speed v_i = √(v0² + 2 g gap) at
-// t1 = (v_i − v0)/g, rebound e·v_i, then g·(T − t1) lost by T; measured KE uses v0 only.
+// Closed form with gravity: impact speed v_i = √(v0² + 2 g gap) at t1 = (v_i − v0)/g; the
+// contact carries the weight for its Hertz duration t_c = 2.868 (m²/(R E*² v_i))^(1/5) (Johnson,
+// Contact Mechanics 1985, §11.4; Chung & Ooi 2011 eq. 4), the ball leaves at e·v_i and then loses
+// g·(T − t1 − t_c) by T. The measured KE assumes v0 and no gravity.
 double wrong_gravity_relative_error(double e) {
+  const double radius = 0.005, mass = 2500.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3);
+  const double youngs = 2.0 * 1.0e8 * 1.25, e_star = youngs / (2.0 * (1.0 - 0.25 * 0.25));
   const double v_impact = std::sqrt(kV0 * kV0 + 2 * kG * kGap);
   const double t1 = (v_impact - kV0) / kG;
-  const double v_end = e * v_impact - kG * (kDuration - t1);
+  const double t_contact =
+      2.868 * std::pow(mass * mass / (radius * e_star * e_star * v_impact), 0.2);
+  const double v_end = e * v_impact - kG * (kDuration - t1 - t_contact);
   return std::abs(v_end * v_end / (e * e * kV0 * kV0) - 1.0);
 }
 
@@ -96,9 +105,9 @@ TEST(ValidateCompare, WrongGravityFailsExactlyThePredictedPoints) {
   for (const auto& p : r.comparison.points) {
     const double e = p.point.condition_values[0];
     const double predicted = wrong_gravity_relative_error(e);
-    ASSERT_GT(std::abs(predicted - kTolerance), 0.03) << "e = " << e << " is too close to call";
+    ASSERT_GT(std::abs(predicted - kTolerance), 0.02) << "e = " << e << " is too close to call";
     EXPECT_EQ(p.pass, predicted <= kTolerance) << "e = " << e << ", error " << p.relative_error;
-    EXPECT_NEAR(p.relative_error, predicted, 0.02) << "e = " << e;
+    EXPECT_NEAR(p.relative_error, predicted, 0.01) << "e = " << e;
     expected_failing += predicted > kTolerance;
   }
   EXPECT_EQ(expected_failing, 2);  // e = 0.2 and 0.35

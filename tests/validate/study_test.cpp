@@ -3,7 +3,9 @@
 #include "validate/study.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -72,12 +74,13 @@ TEST(ValidateStudy, ReferenceCurvesAreThePaperFits) {
 }
 
 TEST(ValidateStudy, BadStudiesExitTwoWithOneLineNamingTheKey) {
+  const fs::path out = fs::temp_directory_path() / ("wetmix_bad_" + std::to_string(::getpid()));
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(kData / "bad_studies")) {
     const std::string expected = expectation(entry.path());
     ASSERT_FALSE(expected.empty()) << entry.path() << " has no '# expect:' line";
     ::testing::internal::CaptureStderr();
-    const int code = compare_command({entry.path(), 1, fs::temp_directory_path() / "wetmix_bad"});
+    const int code = compare_command({entry.path(), 1, out});
     const std::string err = ::testing::internal::GetCapturedStderr();
     EXPECT_EQ(code, 2) << entry.path();
     EXPECT_NE(err.find(expected), std::string::npos) << entry.path() << "\n" << err;
@@ -85,4 +88,5 @@ TEST(ValidateStudy, BadStudiesExitTwoWithOneLineNamingTheKey) {
     ++checked;
   }
   EXPECT_GE(checked, 13);
+  fs::remove_all(out);
 }
