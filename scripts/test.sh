@@ -5,4 +5,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh"
 cd "${WETMIX_BUILD:-$root/build}"
-OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} ctest --output-on-failure -j "$(nproc)" --timeout 900
+# Passive waiting: ctest runs two tests at once on two cores, and spinning OpenMP
+# threads would wait for cores the other test holds.
+OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE} OMP_NUM_THREADS=${OMP_NUM_THREADS:-2} ctest --output-on-failure -j "$(nproc)" --timeout 900

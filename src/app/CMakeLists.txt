@@ -10,5 +10,5 @@ target_link_libraries(wetmix_runner PUBLIC wetmix_case wetmix_core wetmix_io wet
                                     PRIVATE fmt::fmt wetmix_warnings)
 
 add_executable(wetmix main.cpp)
-target_link_libraries(wetmix PRIVATE wetmix_runner CLI11::CLI11 wetmix_warnings)
+target_link_libraries(wetmix PRIVATE wetmix_runner wetmix_validate CLI11::CLI11 wetmix_warnings)
 set_target_properties(wetmix PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

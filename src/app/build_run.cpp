@@ -9,6 +9,7 @@
 #include "core/mesh_wall.hpp"
 #include "core/time_step.hpp"
 #include "geometry/errors.hpp"
+#include "models/moisture_report.hpp"
 
 namespace wetmix::app {
 
@@ -37,6 +38,14 @@ RunSetup build_run(const casefile::CaseSpec& spec, int threads, bool add_particl
 
   std::vector<core::Material> materials = make_materials(spec, *out.fills);
   core::PairTable table = make_pair_table(spec, materials);
+  // Moisture beyond the range where the enabled wet model holds (paper §3.1), and
+  // the k each pair derived "from_moisture" (docs/moisture.md).
+  std::vector<std::size_t> enabled;
+  for (const auto& name : spec.model.effects.value) enabled.push_back(*models::effect_index(name));
+  for (auto& w : models::moisture_warnings(materials, enabled))
+    out.warnings.push_back(std::move(w));
+  for (auto& line : models::derived_cohesion_lines(materials, table))
+    out.notes.push_back(std::move(line));
 
   core::SimulationConfig cfg;
   cfg.gravity = spec.simulation.gravity.value;

@@ -17,6 +17,7 @@ struct RunSetup {
   std::unique_ptr<core::Simulation> sim;
   std::unique_ptr<FillPlan> fills;
   std::vector<std::string> warnings;  // printed before the run
+  std::vector<std::string> notes;     // derived constants worth a line (k from moisture)
   std::vector<int> body_walls;        // wall index of each [[bodies]] entry
   double rayleigh_time = 0.0;         // of the smallest particle
   double contact_time = 0.0;          // Hertz contact time at the characteristic speed

@@ -6,6 +6,7 @@
 #include "app/effect_schema.hpp"
 #include "app/render_command.hpp"
 #include "app/run_case.hpp"
+#include "validate/compare_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace wetmix::app;
@@ -33,6 +34,13 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--size", render.size, "WIDTHxHEIGHT");
   render_cmd->add_flag("--video", render.video, "also write an mp4 when ffmpeg is installed");
 
+  wetmix::validate::CompareOptions compare;
+  auto* compare_cmd = cli.add_subcommand("compare", "compare a case with measurements (a study)");
+  compare_cmd->add_option("study", compare.study, "study.toml")->required();
+  compare_cmd->add_option("--jobs", compare.jobs, "parallel runs (default: all cores)");
+  compare_cmd->add_option("--output", compare.output,
+                          "output directory (default: STUDY_DIR/compare)");
+
   cli.add_subcommand("effects", "list the registered effects with their parameters");
 
   try {
@@ -46,6 +54,7 @@ int main(int argc, char** argv) {
     return run_case(run);
   }
   if (render_cmd->parsed()) return render_command(render);
+  if (compare_cmd->parsed()) return wetmix::validate::compare_command(compare);
   std::cout << describe_effects();
   return 0;
 }

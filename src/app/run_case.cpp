@@ -86,6 +86,7 @@ nlohmann::json summary_of(const core::Simulation& sim, const RunSetup& setup, co
   const double steps = static_cast<double>(sim.step_count() - st.steps_at_start);
   j["particle_steps_per_s"] = own_wall > 0 ? steps * sim.particles().size() / own_wall : 0.0;
   j["warnings"] = setup.warnings;
+  j["derived"] = setup.notes;
   j["kinetic_energy_J"] = sim.kinetic_energy();
   return j;
 }
@@ -162,6 +163,8 @@ int run_case(const RunOptions& opt) {
         casefile::load_case(opt.case_file, opt.overrides, effect_schema());
     RunSetup setup = build_run(spec, opt.threads, !opt.resume);
     for (const auto& w : setup.warnings) std::fprintf(stderr, "wetmix: warning: %s\n", w.c_str());
+    if (!opt.quiet)
+      for (const auto& n : setup.notes) std::fprintf(stderr, "wetmix: %s\n", n.c_str());
     AnalysisRunner analyses(spec);
     const auto dir = opt.output ? *opt.output : std::filesystem::path(spec.output.directory.value);
     RunOutputs out(spec, dir, setup);

@@ -1,0 +1,39 @@
+// Bad input through the real command line: one message naming file, line and
+// key, exit code 2, nothing written.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "run_support.hpp"
+
+using namespace wetmix::testing;
+namespace fs = std::filesystem;
+
+TEST(BadInput, EveryCorpusCaseExitsTwoWithOneLineAndWritesNothing) {
+  const auto corpus = source_dir() / "tests" / "case" / "bad_cases";
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(corpus)) {
+    if (entry.path().extension() != ".toml") continue;
+    const auto dir = scratch_dir("bad");
+    const auto out = dir / "out";
+    const auto r = run_wetmix(
+        "run '" + entry.path().string() + "' --quiet --output '" + out.string() + "'", dir);
+    EXPECT_EQ(r.exit_code, 2) << entry.path() << ": " << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(entry.path().filename().string()), std::string::npos)
+        << "names the file: " << r.stderr_text;
+    EXPECT_EQ(std::count(r.stderr_text.begin(), r.stderr_text.end(), '\n'), 1) << r.stderr_text;
+    EXPECT_FALSE(fs::exists(out)) << "nothing written for " << entry.path();
+    fs::remove_all(dir);
+    ++checked;
+  }
+  EXPECT_GE(checked, 30);
+}
+
+TEST(BadInput, UnknownOverrideExitsTwo) {
+  const auto dir = scratch_dir("override");
+  const auto r =
+      run_wetmix("run " + (source_dir() / "cases/quickstart/case.toml").string() +
+                     " --set materials.granite.density=1 --output '" + (dir / "out").string() + "'",
+                 dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.stderr_text.find("--set"), std::string::npos) << r.stderr_text;
+}
