@@ -10,8 +10,10 @@ namespace wetmix::app {
 
 namespace {
 
-const std::set<std::string> kBuiltinKeys{"restitution", "static_friction", "rolling_friction",
-                                         "cohesion_energy_density"};
+// The base model's keys are read by the case format itself for every pair; the
+// other effects' keys (rolling_friction, cohesion_energy_density, …) are checked
+// against the effects enabled.
+const std::set<std::string> kBuiltinKeys{"restitution", "static_friction"};
 
 casefile::KeySchema option_schema(const models::OptionInfo& o) {
   casefile::KeySchema k;

@@ -5,8 +5,8 @@
 
 namespace wetmix::app {
 
-// Interaction keys the case format reads itself (restitution, static_friction,
-// rolling_friction, cohesion_energy_density) are left out of interaction_keys.
+// The base model's interaction keys (restitution, static_friction), which the
+// case format reads for every pair, are left out of interaction_keys.
 casefile::EffectSchema effect_schema();
 
 // `wetmix effects`: every registered effect, its parameters, ranges and sources.
