@@ -100,7 +100,9 @@ TEST(ChungOoi, Test2RestitutionIsExact) {
   }
 }
 
-// Tests 3/4: oblique impact on a wall, elastic as in Chung & Ooi. In gross
+// Tests 3/4: oblique impact on a wall at several incidence angles (test 3 sweeps
+// the angle at constant speed, test 4 at constant normal speed), elastic as in
+// Chung & Ooi. In gross
 // sliding the rebound follows impulse theory: vt' = vt − μ(1+e)vn,
 // ω' = 5μ(1+e)vn/(2R). (With damping the Coulomb limit uses the contact force
 // clipped at 0, so the friction impulse exceeds μ(1+e)m vn: docs/model.md.)
@@ -192,4 +194,36 @@ TEST(ChungOoi, Test2ElasticSphereWallPeak) {
   EXPECT_NEAR(rec.peak_force / th.force, 1.0, 0.01);
   EXPECT_NEAR(rec.peak_overlap / th.overlap, 1.0, 0.01);
   EXPECT_NEAR(rec.duration / th.duration, 1.0, 0.01);
+}
+
+// Test 5: oblique impact of two identical spheres in gross sliding (elastic):
+// J_n = m*(1+e)vn with m* = m/2, J_t = μ J_n, so each sphere's tangential speed
+// changes by μ(1+e)vn/2 and its spin by 5μ(1+e)vn/(4R).
+TEST(ChungOoi, Test5ObliqueSphereSphereGrossSliding) {
+  const std::vector<core::Material> mats{kAlumina};
+  // vt/vn = 2 keeps the spheres from sliding past each other during the contact
+  // (the normal must stay put for impulse theory), yet they slide throughout.
+  const double r = 0.010, vn = 0.2, vt = 0.4, mu = 0.092, e = 1.0;
+  const double m = sphere_mass(r, kAlumina.props.density);
+  const auto th = hertz_impact(m / 2, r / 2, e_star(kAlumina, kAlumina), vn);
+  core::SimulationConfig cfg;
+  cfg.gravity = Vec3::Zero();
+  cfg.dt = th.duration / 2000;
+  core::Simulation sim(mats, pair_table(mats, effects({"hertz_mindlin"}), Contact{e, mu}), cfg);
+  sim.add_particle(Vec3(-r - 1e-9, 0, 0), r, 0, Vec3(vn / 2, vt / 2, 0));
+  sim.add_particle(Vec3(r + 1e-9, 0, 0), r, 0, Vec3(-vn / 2, -vt / 2, 0));
+  bool touched = false;
+  for (int s = 0; s < 40000; ++s) {
+    sim.step();
+    const auto& p = sim.particles();
+    const double d = 2 * r - (p.position[1] - p.position[0]).norm();
+    touched = touched || d > 0;
+    if (touched && d <= 0) break;
+  }
+  const auto& p = sim.particles();
+  const int a = p.id[0] == 0 ? 0 : 1;  // the sphere that started at −x
+  const double dv = mu * (1 + e) * vn / 2;
+  EXPECT_NEAR((vt / 2 - p.velocity[a].y()) / dv, 1.0, 0.01);
+  EXPECT_NEAR(std::abs(p.omega[a].z()) / (5 * mu * (1 + e) * vn / (4 * r)), 1.0, 0.01);
+  EXPECT_NEAR(p.velocity[a].x() / (-vn / 2), 1.0, 0.01);  // elastic: normal velocity reversed
 }
