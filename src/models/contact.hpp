@@ -75,4 +75,20 @@ struct MaterialProps {
   double young_modulus() const { return 2.0 * shear_modulus * (1.0 + poisson_ratio); }
 };
 
+// 1/E* = (1−νi²)/Ei + (1−νj²)/Ej (paper eq. 3).
+inline double effective_young_modulus(const MaterialProps& a, const MaterialProps& b) {
+  const auto compliance = [](const MaterialProps& m) {
+    return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.young_modulus();
+  };
+  return 1.0 / (compliance(a) + compliance(b));
+}
+
+// 1/G* = (2−νi)/Gi + (2−νj)/Gj (physics.md §1; LIGGGHTS, MUSEN).
+inline double effective_shear_modulus(const MaterialProps& a, const MaterialProps& b) {
+  const auto compliance = [](const MaterialProps& m) {
+    return (2.0 - m.poisson_ratio) / m.shear_modulus;
+  };
+  return 1.0 / (compliance(a) + compliance(b));
+}
+
 }  // namespace wetmix::models

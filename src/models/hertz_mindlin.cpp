@@ -38,14 +38,8 @@ EffectInfo HertzMindlin::info() {
 
 HertzMindlin::Params HertzMindlin::configure(const PairInputs& in) {
   Params p;
-  const auto inv_e = [](const MaterialProps& m) {
-    return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.young_modulus();
-  };
-  const auto inv_g = [](const MaterialProps& m) {
-    return (2.0 - m.poisson_ratio) / m.shear_modulus;
-  };
-  p.e_star = 1.0 / (inv_e(in.a) + inv_e(in.b));
-  p.g_star = 1.0 / (inv_g(in.a) + inv_g(in.b));
+  p.e_star = effective_young_modulus(in.a, in.b);
+  p.g_star = effective_shear_modulus(in.a, in.b);
   const double e = in.number("restitution", 0.5);
   if (!(e > 0.0 && e <= 1.0)) throw EffectConfigError("restitution", "must lie in (0, 1]");
   p.damping = -2.0 * std::sqrt(5.0 / 6.0) * damping_ratio_from_restitution(e);

@@ -25,10 +25,7 @@ double effective_modulus(const MaterialProps& a, const MaterialProps& b) {
   if (!(a.shear_modulus > 0.0) || !(b.shear_modulus > 0.0))
     throw EffectConfigError("shear_modulus",
                             "from_moisture needs both materials' shear modulus > 0");
-  const auto compliance = [](const MaterialProps& m) {
-    return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.young_modulus();
-  };
-  return 1.0 / (compliance(a) + compliance(b));
+  return effective_young_modulus(a, b);
 }
 
 // Weight m g of one grain (m = ρ 4/3 π R³, nominal R); +∞ without grains (walls are never the

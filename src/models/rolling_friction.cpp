@@ -33,10 +33,7 @@ RollingFriction::Params RollingFriction::configure(const PairInputs& in) {
     p.model = Model::Epsd2;
   else
     throw EffectConfigError("model", "must be type_a, cdt or epsd2");
-  const auto inv_g = [](const MaterialProps& mp) {
-    return (2.0 - mp.poisson_ratio) / mp.shear_modulus;
-  };
-  p.g_star = 1.0 / (inv_g(in.a) + inv_g(in.b));
+  p.g_star = effective_shear_modulus(in.a, in.b);
   return p;
 }
 
