@@ -10,6 +10,7 @@
 
 #include "core/simulation.hpp"
 #include "core/time_step.hpp"
+#include "paper_sand.hpp"
 
 using namespace wetmix;
 using core::Vec3;
@@ -17,24 +18,8 @@ using core::Vec3;
 namespace {
 
 core::Simulation make_bed(int count, int threads, double& box) {
-  core::Material sand;
-  sand.name = "sand";
-  sand.props.density = 2500;
-  sand.props.shear_modulus = 1e8;
-  sand.props.poisson_ratio = 0.25;
-  const std::vector<core::Material> mats{sand};
-  const std::vector<std::size_t> fx{*models::effect_index("hertz_mindlin"),
-                                    *models::effect_index("rolling_friction")};
-  core::PairTable table(mats, fx, {}, [](std::size_t, std::size_t) {
-    core::InteractionValues v;
-    v.numbers = {{"restitution", 0.05}, {"static_friction", 0.32}, {"rolling_friction", 0.15}};
-    return v;
-  });
   const double r = 0.0025;
-  core::SimulationConfig cfg;
-  cfg.dt = 0.2 * core::rayleigh_time(r, 2500, 1e8, 0.25);
-  cfg.threads = threads;
-  core::Simulation sim(mats, table, cfg);
+  core::Simulation sim = bench::paper_sand_engine(r, threads);
   const int per_layer = 40;
   box = per_layer * 2.2 * r;
   sim.add_wall(std::make_unique<core::PlaneWall>("floor", 0, Vec3::Zero(), Vec3::UnitZ()));
@@ -51,9 +36,10 @@ core::Simulation make_bed(int count, int threads, double& box) {
     const int x = k % (per_layer - 1), y = (k / (per_layer - 1)) % (per_layer - 1);
     const int z = k / ((per_layer - 1) * (per_layer - 1));
     const double shift = (z % 2) * 0.5 * pitch;
-    sim.add_particle(Vec3((x + 0.5) * pitch + shift + jitter(rng), (y + 0.5) * pitch + shift + jitter(rng),
-                          (z + 0.5) * pitch + r + jitter(rng)),
-                     r, 0);
+    sim.add_particle(
+        Vec3((x + 0.5) * pitch + shift + jitter(rng), (y + 0.5) * pitch + shift + jitter(rng),
+             (z + 0.5) * pitch + r + jitter(rng)),
+        r, 0);
   }
   return sim;
 }

@@ -18,6 +18,7 @@
 #include "core/simulation.hpp"
 #include "core/time_step.hpp"
 #include "geometry/mesh.hpp"
+#include "paper_sand.hpp"
 
 using namespace wetmix;
 using core::Vec3;
@@ -74,23 +75,7 @@ geometry::TriangleMesh make_drum(int facets, int rings) {
 }
 
 core::Simulation make_engine(int threads) {
-  core::Material sand;
-  sand.name = "sand";
-  sand.props.density = 2500;
-  sand.props.shear_modulus = 1e8;
-  sand.props.poisson_ratio = 0.25;
-  const std::vector<core::Material> mats{sand};
-  const std::vector<std::size_t> fx{*models::effect_index("hertz_mindlin"),
-                                    *models::effect_index("rolling_friction")};
-  core::PairTable table(mats, fx, {}, [](std::size_t, std::size_t) {
-    core::InteractionValues v;
-    v.numbers = {{"restitution", 0.05}, {"static_friction", 0.32}, {"rolling_friction", 0.15}};
-    return v;
-  });
-  core::SimulationConfig cfg;
-  cfg.dt = 0.2 * core::rayleigh_time(kRadius, 2500, 1e8, 0.25);  // physics.md §6
-  cfg.threads = threads;
-  return core::Simulation(mats, table, cfg);
+  return bench::paper_sand_engine(kRadius, threads);
 }
 
 // A cubic lattice of touching grains (gaps of 0.5 µm; 10 µm from the drum's
