@@ -40,6 +40,16 @@ struct OptionInfo {
 // Which contacts an effect acts on.
 enum class Attachment { AllPairs, ParticlePairs, WallPairs };
 
+// One way `wetmix diagnose` may add the effect to a case (or re-calibrate it when the case has
+// it already): interaction keys set to fixed values, and the parameters it fits, each with one
+// value shared by the pairs of a scope (particle–particle or particle–wall, per attachment).
+struct CandidateForm {
+  std::string label;  // "" or a variant name, e.g. "from_moisture"
+  std::vector<std::pair<std::string, std::string>> fixed;  // key -> TOML value text
+  std::vector<std::string> fitted;  // keys declared in EffectInfo::parameters
+  bool reads_moisture = false;      // results depend on the materials' moisture
+};
+
 struct EffectInfo {
   std::string name;
   std::string summary;
@@ -48,6 +58,8 @@ struct EffectInfo {
   std::vector<ParameterInfo> parameters;
   std::vector<OptionInfo> options;
   bool base_model = false;  // the normal/tangential base every case needs
+  // What diagnose offers; empty: the effect is never a candidate.
+  std::vector<CandidateForm> diagnose_forms;
 };
 
 // Raised when an effect cannot configure a pair (bad option, missing value).

@@ -33,6 +33,8 @@ EffectInfo HertzMindlin::info() {
                 {"contact", "elastic"},
                 "contact",
                 "normal force bounding |Ft|: contact = elastic + damping (LIGGGHTS), elastic"}};
+  // Every case has these: diagnose re-calibrates them as controls.
+  i.diagnose_forms = {{"", {}, {"static_friction"}, false}, {"", {}, {"restitution"}, false}};
   return i;
 }
 

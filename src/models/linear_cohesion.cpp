@@ -84,8 +84,19 @@ EffectInfo LinearCohesion::info() {
       "the "
       "lighter grain's weight (k_reference = weight) or the bridge force (bridge); "
       "docs/moisture.md §4";
-  i.parameters = {{"cohesion_energy_density", "J/m^3", 0.0, 0.0, 1e8, 1e5, 1e6, true, true,
-                   "cohesion energy density k, or \"from_moisture\" (docs/moisture.md §4)"}};
+  i.parameters = {
+      {"cohesion_energy_density", "J/m^3", 0.0, 0.0, 1e8, 1e5, 1e6, true, true,
+       "cohesion energy density k, or \"from_moisture\" (docs/moisture.md §4)"},
+      {"contact_angle_deg", "deg", 0.0, 0.0, 85.0, 0.0, 20.0, false, false,
+       "from_moisture: liquid-solid contact angle theta of the bridge (default: the materials')"},
+      {"surface_tension", "N/m", 0.0728, 0.02, 0.08, 0.0728, 0.01, false, false,
+       "from_moisture: surface tension gamma of the bridge (default: the materials')"}};
+  // A constant k, or k following the moisture with the wetting fitted.
+  i.diagnose_forms = {{"", {}, {"cohesion_energy_density"}, false},
+                      {"from_moisture",
+                       {{"cohesion_energy_density", "\"from_moisture\""}},
+                       {"contact_angle_deg"},
+                       true}};
   i.options = {
       {"area", {"hertz", "sjkr", "sjkr2"}, "hertz", "contact area convention"},
       {"k_reference",

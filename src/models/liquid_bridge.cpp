@@ -171,6 +171,9 @@ EffectInfo LiquidBridge::info() {
                 {"larger", "effective", "harmonic_mean"},
                 "larger",
                 "length scaling Mikami's V, h and prefactor"}};
+  // The bridge volume follows the moisture (paper eq. 5); the wetting, which no measurement of
+  // the paper gives, sets its strength.
+  i.diagnose_forms = {{"", {}, {"contact_angle_deg"}, true}};
   return i;
 }
 

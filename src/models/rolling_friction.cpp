@@ -17,6 +17,7 @@ EffectInfo RollingFriction::info() {
                 {"type_a", "cdt", "epsd2"},
                 "type_a",
                 "type_a (EDEM standard, the paper's code), cdt (LIGGGHTS), epsd2 (spring)"}};
+  i.diagnose_forms = {{"", {}, {"rolling_friction"}, false}};
   return i;
 }
 
