@@ -24,6 +24,16 @@ std::vector<std::string> effect_names(EffectMask mask) {
   return out;
 }
 
+// The [model.<effect>] table an effect reads: its own, or that of the effect whose pair
+// constants it re-derives (Effect::options_of, e.g. slurry_cohesion_loss reads linear_cohesion's).
+template <class Effect>
+static std::string options_table() {
+  if constexpr (requires { Effect::options_of; })
+    return Effect::options_of;
+  else
+    return Effect::name;
+}
+
 static bool attaches(Attachment a, bool wall_pair) {
   return a == Attachment::AllPairs || (a == Attachment::WallPairs) == wall_pair;
 }
@@ -35,7 +45,7 @@ PairModel configure_pair(const std::vector<std::size_t>& enabled, const EffectOp
     bool on = false;
     for (auto e : enabled) on = on || e == I;
     if (!on) return;
-    auto it = options.find(Effect::name);
+    auto it = options.find(options_table<Effect>());
     in.options = it == options.end() ? std::map<std::string, std::string>{} : it->second;
     auto& p = std::get<I>(pm.params);
     p = Effect::configure(in);

@@ -13,11 +13,15 @@
 #include "models/linear_cohesion.hpp"
 #include "models/liquid_bridge.hpp"
 #include "models/rolling_friction.hpp"
+#include "models/slurry_cohesion_loss.hpp"
 
 namespace wetmix::models {
 
-// Normal-force effects first (their hooks run in this order), then the rest.
-using Effects = EffectSet<HertzMindlin, LinearCohesion, LiquidBridge, RollingFriction>;
+// Normal-force effects first (their hooks run in this order), then the rest. Normal hooks only
+// add up, so slurry_cohesion_loss (a normal hook reducing linear_cohesion's attraction) is
+// appended last to keep the other effects' indices.
+using Effects =
+    EffectSet<HertzMindlin, LinearCohesion, LiquidBridge, RollingFriction, SlurryCohesionLoss>;
 
 // Per material pair: which effects act and their constants.
 struct PairModel {
