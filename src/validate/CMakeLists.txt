@@ -17,14 +17,27 @@ add_library(wetmix_validate STATIC
   plots.cpp
   run_plan.cpp
   compare.cpp
-  compare_command.cpp)
+  compare_command.cpp
+  pchip.cpp
+  candidates.cpp
+  candidate_fit.cpp
+  diagnose_runs.cpp
+  diagnose.cpp
+  diagnosis_verdict.cpp
+  diagnosis_report.cpp
+  diagnosed_case.cpp
+  diagnose_command.cpp)
 target_include_directories(wetmix_validate PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(wetmix_validate PUBLIC wetmix_case nlohmann_json::nlohmann_json
+target_link_libraries(wetmix_validate PUBLIC wetmix_case wetmix_models nlohmann_json::nlohmann_json
                       PRIVATE wetmix_analysis wetmix_moisture PkgConfig::TOMLPP fmt::fmt
                               wetmix_warnings)
 
 # Runs spread over MPI ranks instead of local processes (mpi_runs.cpp), when OpenMPI is there.
-if(WETMIX_MPI)
+# The OpenMPI runtime alone (openmpi-bin, pulled in by liggghts) has the wrapper compiler but no
+# mpi.h, and FindMPI then fails the configure: look for the header first (libopenmpi-dev).
+find_path(WETMIX_MPI_HEADER mpi.h PATHS /usr/lib/x86_64-linux-gnu/openmpi/include
+          /usr/include/x86_64-linux-gnu/openmpi /usr/include/openmpi)
+if(WETMIX_MPI AND WETMIX_MPI_HEADER)
   find_package(MPI QUIET COMPONENTS CXX)
   if(MPI_CXX_FOUND)
     target_sources(wetmix_validate PRIVATE mpi_runs.cpp)

@@ -1,0 +1,200 @@
+#include "validate/candidates.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+
+#include "validate/run_plan.hpp"
+
+namespace wetmix::validate {
+namespace {
+
+using casefile::CaseSpec;
+using casefile::InteractionSpec;
+
+// Materials of particles (fills, explicit particles) and of walls (planes, mesh bodies).
+struct MaterialRoles {
+  std::set<std::string> particle, wall;
+};
+
+MaterialRoles material_roles(const CaseSpec& spec) {
+  MaterialRoles r;
+  for (const auto& f : spec.fills) r.particle.insert(f.material.value);
+  for (const auto& p : spec.particles) r.particle.insert(p.material);
+  for (const auto& w : spec.walls) r.wall.insert(w.material.value);
+  for (const auto& b : spec.bodies) r.wall.insert(b.material.value);
+  return r;
+}
+
+// The scope of a pair: particle when both meet as particles, wall when one is only a wall.
+std::optional<PairScope> scope_of(const InteractionSpec& i, const MaterialRoles& roles) {
+  const auto& [a, b] = i.materials.value;
+  const bool pa = roles.particle.count(a) > 0, pb = roles.particle.count(b) > 0;
+  if (pa && pb) return PairScope::particle;
+  if ((pa && roles.wall.count(b)) || (pb && roles.wall.count(a))) return PairScope::wall;
+  return std::nullopt;  // a pair of materials that never meet
+}
+
+std::string unquoted(std::string s) {
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+  return s;
+}
+
+// The interaction's value of KEY as text ("" when unset), numbers as the case holds them.
+std::optional<std::string> interaction_text(const InteractionSpec& i, const std::string& key) {
+  if (key == "cohesion_energy_density") {
+    const auto& k = i.cohesion_energy_density.value;
+    return k.from_moisture ? std::string("from_moisture") : fmt::format("{}", k.joule_per_m3);
+  }
+  const auto it = i.extra.find(key);
+  if (it == i.extra.end()) return std::nullopt;
+  return unquoted(casefile::to_toml_text(it->second));
+}
+
+double interaction_number(const InteractionSpec& i, const std::string& key) {
+  if (key == "restitution") return i.restitution.value;
+  if (key == "static_friction") return i.static_friction.value;
+  if (key == "rolling_friction") return i.rolling_friction.value;
+  if (key == "cohesion_energy_density" && !i.cohesion_energy_density.value.from_moisture)
+    return i.cohesion_energy_density.value.joule_per_m3;
+  const auto it = i.extra.find(key);
+  if (it != i.extra.end() && it->second.is_number()) return it->second.number();
+  return std::nan("");
+}
+
+bool enabled(const CaseSpec& spec, const std::string& effect) {
+  const auto& e = spec.model.effects.value;
+  return std::find(e.begin(), e.end(), effect) != e.end();
+}
+
+// Does any interaction of the case hold every fixed key of FORM?
+bool case_matches_form(const CaseSpec& spec, const models::CandidateForm& form) {
+  if (form.fixed.empty()) return true;
+  for (const auto& i : spec.interactions) {
+    bool all = true;
+    for (const auto& [key, text] : form.fixed)
+      all = all && interaction_text(i, key) == unquoted(text);
+    if (all) return true;
+  }
+  return false;
+}
+
+// Search bounds: the physical range cut to the prior mean ± 3 s.d. (linear) or to a factor
+// 100 either side of it (log scale), widened to hold the case's own value.
+FitParameter fit_parameter(const models::ParameterInfo& p, double baseline) {
+  FitParameter f{p.key, p.unit, p.min, p.max, p.prior_mean, p.prior_sd, p.log_scale, baseline};
+  if (p.log_scale) {
+    f.low = std::max({p.min, p.prior_mean / 100.0, p.max * 1e-12});
+    f.high = std::min(p.max, p.prior_mean * 100.0);
+  } else {
+    f.low = std::max(p.min, p.prior_mean - 3.0 * p.prior_sd);
+    f.high = std::min(p.max, p.prior_mean + 3.0 * p.prior_sd);
+  }
+  if (std::isfinite(baseline) && baseline > 0.0) {
+    f.low = std::min(f.low, baseline);
+    f.high = std::max(f.high, baseline);
+  }
+  return f;
+}
+
+const models::ParameterInfo& parameter_info(const models::EffectInfo& e, const std::string& key) {
+  for (const auto& p : e.parameters)
+    if (p.key == key) return p;
+  throw std::logic_error("effect " + e.name + ": diagnose form fits undeclared key " + key);
+}
+
+std::string effects_override(const CaseSpec& spec, const std::string& added) {
+  std::string list;
+  for (const auto& e : spec.model.effects.value) list += "\"" + e + "\",";
+  return "model.effects=[" + list + "\"" + added + "\"]";
+}
+
+Candidate make_candidate(const CaseSpec& spec, const models::EffectInfo& e,
+                         const models::CandidateForm& form, PairScope scope,
+                         const std::vector<const InteractionSpec*>& pairs, bool moisture_base) {
+  Candidate c;
+  c.effect = e.name;
+  c.form = form.label;
+  c.scope = scope;
+  c.control = enabled(spec, e.name);
+  c.reads_moisture = moisture_base || form.reads_moisture;
+  const std::string what = e.base_model ? form.fitted.front() : e.name;
+  c.id = what + (form.label.empty() ? "" : "/" + form.label) + "@" + to_string(scope);
+  if (!c.control) c.base_overrides.push_back(effects_override(spec, e.name));
+  for (const auto* i : pairs) {
+    c.pairs.push_back(i->pair_name());
+    for (const auto& [key, text] : form.fixed)
+      c.base_overrides.push_back(fmt::format("interactions.{}.{}={}", i->pair_name(), key, text));
+  }
+  for (const auto& key : form.fitted) {
+    double sum = 0.0;
+    int n = 0;
+    for (const auto* i : pairs)
+      if (const double v = interaction_number(*i, key); std::isfinite(v)) sum += v, ++n;
+    const double baseline = c.control && n > 0 ? sum / n : std::nan("");
+    c.parameters.push_back(fit_parameter(parameter_info(e, key), baseline));
+  }
+  return c;
+}
+
+}  // namespace
+
+std::string to_string(PairScope scope) {
+  return scope == PairScope::particle ? "particle" : "wall";
+}
+
+double FitParameter::at(double u) const {
+  if (log_scale) return low * std::pow(high / low, u);
+  return low + u * (high - low);
+}
+
+std::string Candidate::description() const {
+  const std::string pairs_text =
+      scope == PairScope::particle ? "particle–particle pairs" : "particle–wall pairs";
+  const std::string name = parameters.size() == 1 && control ? parameters.front().key : effect;
+  return fmt::format("{} {}{} on {}", control ? "re-calibrate" : "add", name,
+                     form.empty() ? "" : " (" + form + ")", pairs_text);
+}
+
+std::vector<std::string> Candidate::overrides(const std::vector<double>& values) const {
+  std::vector<std::string> out = base_overrides;
+  for (std::size_t k = 0; k < parameters.size(); ++k)
+    for (const auto& pair : pairs)
+      out.push_back(number_override("interactions." + pair + "." + parameters[k].key, values[k]));
+  return out;
+}
+
+bool case_reads_moisture(const CaseSpec& spec, const std::vector<models::EffectInfo>& effects) {
+  for (const auto& e : effects) {
+    if (!enabled(spec, e.name)) continue;
+    for (const auto& form : e.diagnose_forms)
+      if (form.reads_moisture && case_matches_form(spec, form)) return true;
+  }
+  return false;
+}
+
+std::vector<Candidate> enumerate_candidates(const CaseSpec& spec,
+                                            const std::vector<models::EffectInfo>& effects) {
+  const MaterialRoles roles = material_roles(spec);
+  const bool moisture_base = case_reads_moisture(spec, effects);
+  std::vector<Candidate> out;
+  for (const auto& e : effects) {
+    for (const auto& form : e.diagnose_forms) {
+      for (PairScope scope : {PairScope::particle, PairScope::wall}) {
+        if (scope == PairScope::particle && e.attachment == models::Attachment::WallPairs) continue;
+        if (scope == PairScope::wall && e.attachment == models::Attachment::ParticlePairs) continue;
+        std::vector<const InteractionSpec*> pairs;
+        for (const auto& i : spec.interactions)
+          if (scope_of(i, roles) == scope) pairs.push_back(&i);
+        if (pairs.empty()) continue;
+        out.push_back(make_candidate(spec, e, form, scope, pairs, moisture_base));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace wetmix::validate

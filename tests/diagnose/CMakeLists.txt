@@ -1,0 +1,14 @@
+# wetmix diagnose: unit tests of its parts, and the hidden-effect tests (they run wetmix).
+wetmix_test(diagnose_unit_tests
+  SOURCES pchip_test.cpp candidate_fit_test.cpp candidates_test.cpp
+  LIBS wetmix_validate wetmix_models wetmix_case
+  LABELS unit diagnose)
+
+if(TARGET wetmix)
+  wetmix_test(diagnose_hidden_effect_tests
+    SOURCES hidden_effects_test.cpp hidden_effects.cpp
+    LIBS wetmix_validate fmt::fmt
+    LABELS integration diagnose)
+  target_compile_definitions(diagnose_hidden_effect_tests PRIVATE WETMIX_EXE="$<TARGET_FILE:wetmix>")
+  add_dependencies(diagnose_hidden_effect_tests wetmix)
+endif()
