@@ -42,6 +42,7 @@ std::vector<std::string> moisture_warnings(const std::vector<NamedMaterial>& mat
                                            const std::vector<std::size_t>& enabled) {
   const bool cohesion = enabled_effect(enabled, LinearCohesion::name);
   const bool bridge = enabled_effect(enabled, LiquidBridge::name);
+  const bool slurry = enabled_effect(enabled, SlurryCohesionLoss::name);
   std::vector<std::string> lines;
   for (const auto& m : materials) {
     const auto table = regime_table_for(m.name, m.props);
@@ -49,7 +50,8 @@ std::vector<std::string> moisture_warnings(const std::vector<NamedMaterial>& mat
     const auto regime = moisture::bridge_regime(m.props.moisture, *table);
     std::string beyond;
     if (cohesion && !moisture::linear_cohesion_applicable(m.props.moisture, *table))
-      beyond += format("linear_cohesion (up to %g)", table->capillary_max);
+      beyond += format("linear_cohesion (up to %g%s)", table->capillary_max,
+                       slurry ? "; slurry_cohesion_loss fades its cohesion above" : "");
     if (bridge && regime != moisture::BridgeRegime::pendular)
       beyond += format("%sliquid_bridge (pendular bridges up to %g)", beyond.empty() ? "" : ", ",
                        table->pendular_max);
@@ -72,6 +74,21 @@ std::optional<LinearCohesion::Params> derived_cohesion(const PairModel& pair) {
     }
   });
   return out;
+}
+
+std::optional<SlurryCohesionLoss::Params> slurry_loss(const PairModel& pair) {
+  std::optional<SlurryCohesionLoss::Params> out;
+  Effects::for_each([&]<std::size_t I, class Effect>() {
+    if constexpr (std::is_same_v<Effect, SlurryCohesionLoss>) {
+      if (pair.mask & (EffectMask{1} << I)) out = std::get<I>(pair.params);
+    }
+  });
+  return out;
+}
+
+std::string describe_slurry_loss(const SlurryCohesionLoss::Params& p) {
+  return format("; slurry_cohesion_loss: w - w_t = %.4g, f = %.4g, k in contact = %.4g J/m^3",
+                p.excess_moisture, p.retained_fraction, p.retained_fraction * p.cohesion_k);
 }
 
 std::string describe_derived_cohesion(const std::string& material_a, const std::string& material_b,

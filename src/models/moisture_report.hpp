@@ -25,8 +25,9 @@ std::optional<moisture::RegimeTable> regime_table_for(const std::string& name,
                                                       const MaterialProps& props);
 
 // One line per wet particle material whose moisture is beyond the range of an enabled moisture
-// effect (registry indices): linear_cohesion beyond the capillary regime (slurry), liquid_bridge
-// beyond the pendular regime (funicular, capillary, slurry: bridges merge). Names the regime.
+// effect (registry indices): linear_cohesion beyond the capillary regime (slurry; said to be faded
+// when slurry_cohesion_loss is enabled), liquid_bridge beyond the pendular regime (funicular,
+// capillary, slurry: bridges merge). Names the regime.
 std::vector<std::string> moisture_warnings(const std::vector<NamedMaterial>& materials,
                                            const std::vector<std::size_t>& enabled);
 
@@ -46,16 +47,26 @@ std::optional<LinearCohesion::Params> derived_cohesion(const PairModel& pair);
 std::string describe_derived_cohesion(const std::string& material_a, const std::string& material_b,
                                       const LinearCohesion::Params& p);
 
-// One line per material pair (a <= b) with a derived k; `table.get(a, b)` gives its PairModel
-// (core::PairTable).
+// The slurry_cohesion_loss constants of a pair when the loss acts on it, else nothing.
+std::optional<SlurryCohesionLoss::Params> slurry_loss(const PairModel& pair);
+
+// "; slurry_cohesion_loss: w - w_t = 0.012, f = 0.5488, k in contact = 2.777e+05 J/m^3".
+std::string describe_slurry_loss(const SlurryCohesionLoss::Params& p);
+
+// One line per material pair (a <= b) with a derived k, and its slurry loss when it has one;
+// `table.get(a, b)` gives its PairModel (core::PairTable).
 template <class Material, class Table>
 std::vector<std::string> derived_cohesion_lines(const std::vector<Material>& materials,
                                                 const Table& table) {
   std::vector<std::string> lines;
   for (std::size_t a = 0; a < materials.size(); ++a)
-    for (std::size_t b = a; b < materials.size(); ++b)
-      if (auto p = derived_cohesion(table.get(static_cast<int>(a), static_cast<int>(b))))
-        lines.push_back(describe_derived_cohesion(materials[a].name, materials[b].name, *p));
+    for (std::size_t b = a; b < materials.size(); ++b) {
+      const PairModel& pair = table.get(static_cast<int>(a), static_cast<int>(b));
+      auto p = derived_cohesion(pair);
+      if (!p) continue;
+      lines.push_back(describe_derived_cohesion(materials[a].name, materials[b].name, *p));
+      if (auto loss = slurry_loss(pair)) lines.back() += describe_slurry_loss(*loss);
+    }
   return lines;
 }
 

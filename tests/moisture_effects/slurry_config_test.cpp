@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "models/moisture_report.hpp"
 #include "models/registry.hpp"
 #include "wet_fixture.hpp"
 
@@ -184,4 +185,28 @@ TEST(SlurryCohesionLoss, DeclaresOneFittedParameterForDiagnose) {
   EXPECT_GT(p->prior_sd, 0.0);
   EXPECT_GE(p->default_value, p->min);
   EXPECT_LE(p->default_value, p->max);
+}
+
+// The run's log: the derived-k line of a slurry pair gives w − w_t and f, and the regime warning
+// says the cohesion is faded above the threshold.
+TEST(SlurryCohesionLoss, TheRunLogNamesTheRetainedFraction) {
+  const std::vector<core::Material> mats{sand(0.121)};
+  const core::PairTable table(mats, kBoth, {}, [](std::size_t, std::size_t) {
+    core::InteractionValues v;
+    v.numbers = {{"restitution", 0.5}, {"static_friction", 0.5}, {"slurry_decay_width", 0.02}};
+    v.strings = {{"cohesion_energy_density", "from_moisture"}};
+    return v;
+  });
+  const auto lines = models::derived_cohesion_lines(mats, table);
+  ASSERT_EQ(lines.size(), 1u);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "w - w_t = 0.012, f = %.4g,",
+                std::exp(-(0.121 - kSandThreshold) / 0.02));
+  EXPECT_NE(lines[0].find(expected), std::string::npos) << lines[0];
+  const auto warnings = models::moisture_warnings(mats, kBoth);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("slurry_cohesion_loss fades its cohesion above"), std::string::npos)
+      << warnings[0];
+  EXPECT_EQ(models::moisture_warnings(mats, kLinearOnly)[0].find("slurry_cohesion_loss"),
+            std::string::npos);
 }
