@@ -1,5 +1,6 @@
 #include "render/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -40,6 +41,43 @@ Camera camera_preset(std::string_view name, const Eigen::AlignedBox3d& bounds) {
   camera.target = centre;
   camera.eye = centre + distance * direction;
   return camera;
+}
+
+Camera fit_camera(const Eigen::Vector3d& toward_eye, const Eigen::Vector3d& up,
+                  const Eigen::AlignedBox3d& box, double aspect, double fov_y_deg, double margin) {
+  if (box.isEmpty()) throw RenderError("camera.fit", "empty box");
+  if (!(aspect > 0 && margin >= 1)) throw RenderError("camera.fit", "aspect > 0, margin >= 1");
+  Camera camera;
+  camera.fov_y_deg = fov_y_deg;
+  camera.up = up;
+  camera.target = box.center();
+  const Eigen::Vector3d back = toward_eye.normalized();
+  const Eigen::Vector3d right = up.cross(back).normalized();
+  if (!right.allFinite()) throw RenderError("camera.up", "up vector is parallel to the view");
+  const Eigen::Vector3d true_up = back.cross(right);
+  // Pinhole: a point at (x, y) across the view and z towards the eye from the target is in
+  // the image when |x| ≤ (D − z)·tan(fov/2)·aspect/margin and |y| ≤ (D − z)·tan(fov/2)/margin.
+  const double tan_half = std::tan(0.5 * degrees_to_radians(fov_y_deg));
+  double distance = 1e-6;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d offset =
+        box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)) - camera.target;
+    const double z = offset.dot(back);
+    distance = std::max({distance, z + margin * std::abs(offset.dot(right)) / (tan_half * aspect),
+                         z + margin * std::abs(offset.dot(true_up)) / tan_half});
+  }
+  camera.eye = camera.target + distance * back;
+  return camera;
+}
+
+std::optional<Eigen::Vector2d> project_to_pixel(const Camera& camera, int width, int height,
+                                                const Eigen::Vector3d& point) {
+  const Eigen::Vector4d eye_space = view_matrix(camera) * point.homogeneous();
+  if (eye_space.z() >= 0) return std::nullopt;  // the camera looks along −z
+  const Eigen::Vector4d clip =
+      projection_matrix(camera, double(width) / height, 1e-3, 1e3) * eye_space;
+  const double ndc_x = clip.x() / clip.w(), ndc_y = clip.y() / clip.w();
+  return Eigen::Vector2d(0.5 * (ndc_x + 1) * width, 0.5 * (1 - ndc_y) * height);
 }
 
 Eigen::Matrix4d view_matrix(const Camera& camera) {

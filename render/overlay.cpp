@@ -30,7 +30,13 @@ void draw_glyph(Image& image, const Glyph& glyph, int x, int y, int scale,
 }
 
 std::string legend_label(const Legend& legend, double fraction) {
-  return format_number(legend.min + fraction * (legend.max - legend.min));
+  const double value = legend.min + fraction * (legend.max - legend.min);
+  if (legend.map.categorical && !legend.categories.empty()) {
+    const long index = std::lround(value);
+    if (index >= 0 && index < static_cast<long>(legend.categories.size()))
+      return legend.categories[static_cast<size_t>(index)];
+  }
+  return format_number(value);
 }
 
 // Five labels on a continuous bar; one per index (at most 12) on a categorical one.
@@ -95,6 +101,16 @@ void draw_caption(Image& image, std::string_view caption) {
   fill_rect(image, margin / 2, margin / 2, text_width(caption, scale) + margin,
             text_height(scale) + margin, kPanel, kPanelAlpha);
   draw_text(image, caption, margin, margin, scale, kInk);
+}
+
+void draw_label(Image& image, std::string_view text, double x, double y) {
+  const int scale = overlay_scale(image);
+  const int width = text_width(text, scale), height = text_height(scale);
+  const int left = static_cast<int>(std::lround(x - 0.5 * width));
+  const int top = static_cast<int>(std::lround(y - 0.5 * height));
+  fill_rect(image, left - 2 * scale, top - 2 * scale, width + 4 * scale, height + 4 * scale, kPanel,
+            kPanelAlpha);
+  draw_text(image, text, left, top, scale, kInk);
 }
 
 void draw_legend(Image& image, const Legend& legend) {

@@ -28,6 +28,9 @@ int overlay_scale(const Image& image);
 // Vertical colour bar at the right edge, labelled min … max, titled legend.label.
 void draw_legend(Image& image, const Legend& legend);
 
+// One line of text centred on image point (x, y), on a light panel.
+void draw_label(Image& image, std::string_view text, double x, double y);
+
 // Caption text at the top-left corner.
 void draw_caption(Image& image, std::string_view caption);
 

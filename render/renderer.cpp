@@ -175,6 +175,9 @@ Image OffscreenRenderer::render(const Scene& scene, const Camera& camera) {
   frame.viewport = {float(state_->width), float(state_->height)};
   state_->draw(scene, frame, camera.eye);
   Image image = state_->read_back();
+  for (const TextLabel& label : scene.labels)
+    if (const auto at = project_to_pixel(camera, image.width, image.height, label.at))
+      draw_label(image, label.text, at->x(), at->y());
   if (scene.legend) draw_legend(image, *scene.legend);
   draw_caption(image, scene.caption);
   if (scene.scale_bar_m > 0)

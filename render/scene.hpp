@@ -37,6 +37,15 @@ struct Legend {
   std::string label;  // e.g. "speed (m/s)"
   double min = 0, max = 1;
   Colormap map;
+  // Categorical maps: categories[k] labels index k (e.g. material names); empty: the index.
+  std::vector<std::string> categories;
+};
+
+// Text centred on the image point of a world position (e.g. a value inside a sampler cell),
+// drawn on a light panel after the 3-D passes; skipped when the point is behind the eye.
+struct TextLabel {
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();  // m, world frame
+  std::string text;
 };
 
 struct Scene {
@@ -49,6 +58,7 @@ struct Scene {
   // (n, d): mesh fragments with n·x + d > 0 are cut away (spheres and lines are kept).
   std::optional<Eigen::Vector4d> cut_plane;
   std::optional<Legend> legend;
+  std::vector<TextLabel> labels;
   std::string caption;     // top-left text, e.g. time_stamp(t)
   double scale_bar_m = 0;  // > 0: bottom-left bar of this length at the target's depth
   Eigen::Vector3f background{1, 1, 1};

@@ -3,7 +3,8 @@
 add_library(wetmix_runner STATIC effect_schema.cpp fill.cpp fill_sites.cpp build_run.cpp
                                  build_parts.cpp analyses.cpp run_state.cpp run_case.cpp
                                  run_outputs.cpp run_checkpoint.cpp frame_render.cpp
-                                 render_command.cpp)
+                                 render_command.cpp render_views.cpp view_case.cpp
+                                 view_common.cpp view_heap.cpp view_mixer.cpp view_sampler.cpp)
 target_include_directories(wetmix_runner PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wetmix_runner PUBLIC wetmix_case wetmix_core wetmix_io wetmix_analysis
                                            wetmix_render wetmix_geometry nlohmann_json::nlohmann_json

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/view_common.hpp"
 #include "render/renderer.hpp"
 
 namespace wetmix::app {
@@ -33,23 +34,6 @@ std::string color_name(casefile::ColorBy c) {
   }
 }
 
-Eigen::Matrix4d matrix_of(const geometry::Pose& pose) {
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.topLeftCorner<3, 3>() = pose.rotation;
-  m.topRightCorner<3, 1>() = pose.translation;
-  return m;
-}
-
-render::MeshDraw mesh_draw(const geometry::TriangleMesh& mesh, const geometry::Pose& pose,
-                           float opacity) {
-  render::MeshDraw d;
-  for (const auto& v : mesh.vertices) d.vertices.push_back(v.cast<float>());
-  d.triangles.assign(mesh.triangles.begin(), mesh.triangles.end());
-  d.pose = matrix_of(pose);
-  d.opacity = opacity;
-  return d;
-}
-
 }  // namespace
 
 FrameRenderer::FrameRenderer(const casefile::CaseSpec& spec,
@@ -62,7 +46,10 @@ FrameRenderer::FrameRenderer(const casefile::CaseSpec& spec,
   width_ = choices.width.value_or(static_cast<int>(r.width.value));
   height_ = choices.height.value_or(static_cast<int>(r.height.value));
   renderer_ = std::make_unique<render::OffscreenRenderer>(width_, height_, 4);
-  for (const auto& m : spec.materials) moisture_.push_back(m.moisture.value);
+  for (const auto& m : spec.materials) {
+    moisture_.push_back(m.moisture.value);
+    material_names_.push_back(m.name.value);
+  }
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -83,6 +70,7 @@ void FrameRenderer::render(const FrameData& f, const std::filesystem::path& png)
   } else {
     for (std::size_t i = 0; i < values.size(); ++i) values[i] = f.materials[i];
     hi = std::max<double>(1, static_cast<double>(moisture_.size()) - 1);
+    scene.legend = material_legend(f, material_names_);
   }
   scene.spheres = render::make_sphere_set(f.positions, f.radii, values, map, lo, hi);
   const float opacity = static_cast<float>(spec_.render.body_opacity.value);
@@ -95,13 +83,13 @@ void FrameRenderer::render(const FrameData& f, const std::filesystem::path& png)
   }
   scene.caption = render::time_stamp(f.time);
   const Eigen::AlignedBox3d bounds = render::scene_bounds(scene);
-  scene.scale_bar_m = std::pow(10.0, std::floor(std::log10(0.3 * bounds.diagonal().maxCoeff())));
   render::Camera camera;
   const auto& cs = spec_.render.camera.value;
   if (!camera_.empty())
     camera = render::camera_preset(camera_, bounds);
   else
     camera = render::Camera{cs.eye, cs.target, cs.up, cs.fov_deg > 0 ? cs.fov_deg : 35.0};
+  scene.scale_bar_m = scale_bar_for(camera, double(width_) / height_);
   render::write_png(png, renderer_->render(scene, camera));
 }
 

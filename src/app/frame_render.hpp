@@ -50,6 +50,7 @@ class FrameRenderer {
   int width_, height_;
   std::unique_ptr<render::OffscreenRenderer> renderer_;
   std::vector<double> moisture_;  // per material
+  std::vector<std::string> material_names_;
 };
 
 }  // namespace wetmix::app
