@@ -4,6 +4,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -53,6 +54,31 @@ Candidate make_candidate(const TriangleMesh& mesh, uint32_t t, const Eigen::Vect
   const bool on_surface = cand.contact.distance == 0.0;
   cand.contact.normal = on_surface ? n : Eigen::Vector3d(offset / cand.contact.distance);
   return cand;
+}
+
+struct TriangleQueryState {
+  const TriangleMesh* mesh;
+  Eigen::Vector3d centre;
+  double radius;
+  std::vector<uint32_t>* triangles;
+};
+
+bool collect_triangle(RTCPointQueryFunctionArguments* args) {
+  auto* state = static_cast<TriangleQueryState*>(args->userPtr);
+  // The distance query() computes, so its test and this one agree.
+  const Candidate cand = make_candidate(*state->mesh, args->primID, state->centre);
+  if (cand.contact.distance <= state->radius) state->triangles->push_back(args->primID);
+  return false;
+}
+
+RTCPointQuery point_query(const Eigen::Vector3d& c, double radius) {
+  RTCPointQuery q;
+  q.x = static_cast<float>(c.x());
+  q.y = static_cast<float>(c.y());
+  q.z = static_cast<float>(c.z());
+  q.time = 0.0f;
+  q.radius = static_cast<float>(radius);
+  return q;
 }
 
 bool collect_candidate(RTCPointQueryFunctionArguments* args) {
@@ -127,15 +153,46 @@ void MeshScene::query(const Eigen::Vector3d& c, double search_radius,
   if (!(search_radius >= 0.0)) return;
   const Impl& s = *impl_;
   QueryState state{&s.mesh, c, search_radius, &scratch.candidates};
-  RTCPointQuery q;
-  q.x = static_cast<float>(c.x());
-  q.y = static_cast<float>(c.y());
-  q.z = static_cast<float>(c.z());
-  q.time = 0.0f;
-  q.radius = static_cast<float>(search_radius + s.float_padding);
+  RTCPointQuery q = point_query(c, search_radius + s.float_padding);
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(s.scene, &q, &context, collect_candidate, &state);
+  if (scratch.candidates.empty()) return;
+  const SurfaceRule rule{s.mesh, s.edge_is_smooth, s.cos_flat, s.tolerance};
+  reduce_to_surface_contacts(rule, scratch, out);
+}
+
+void MeshScene::triangles_near(const Eigen::Vector3d& c, double search_radius,
+                               std::vector<uint32_t>& out) const {
+  out.clear();
+  if (!(search_radius >= 0.0)) return;
+  const Impl& s = *impl_;
+  // The distance test in double keeps a superset of query()'s candidates: the
+  // same closest point, compared with a radius at least as large.
+  TriangleQueryState state{&s.mesh, c, search_radius, &out};
+  RTCPointQuery q = point_query(c, search_radius + s.float_padding);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(s.scene, &q, &context, collect_triangle, &state);
+  // A BVH built with spatial splits may visit a triangle from two leaves.
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+void MeshScene::query_among(const Eigen::Vector3d& c, double search_radius,
+                            const uint32_t* triangles, std::size_t count,
+                            std::vector<SurfaceContact>& out) const {
+  thread_local RuleScratch scratch;
+  scratch.candidates.clear();
+  out.clear();
+  if (!(search_radius >= 0.0)) return;
+  const Impl& s = *impl_;
+  for (std::size_t k = 0; k < count; ++k) {
+    Candidate cand = make_candidate(s.mesh, triangles[k], c);
+    if (cand.contact.distance > search_radius) continue;
+    cand.parent = static_cast<uint32_t>(scratch.candidates.size());
+    scratch.candidates.push_back(cand);
+  }
   if (scratch.candidates.empty()) return;
   const SurfaceRule rule{s.mesh, s.edge_is_smooth, s.cos_flat, s.tolerance};
   reduce_to_surface_contacts(rule, scratch, out);

@@ -41,6 +41,17 @@ class MeshScene {
   void query(const Eigen::Vector3d& c, double search_radius,
              std::vector<SurfaceContact>& out) const;
 
+  // Replaces `out` with the triangles within `search_radius` of `c` (body
+  // frame), each once, in increasing order: the candidates of every query() of
+  // a centre c' with search radius s' as long as |c' - c| + s' <= search_radius.
+  void triangles_near(const Eigen::Vector3d& c, double search_radius,
+                      std::vector<uint32_t>& out) const;
+  // query() restricted to the `count` triangles at `triangles`: the same
+  // contacts as query(c, search_radius) whenever they include every triangle
+  // within search_radius of c (a list from triangles_near), without Embree.
+  void query_among(const Eigen::Vector3d& c, double search_radius, const uint32_t* triangles,
+                   std::size_t count, std::vector<SurfaceContact>& out) const;
+
   // Whether p lies inside (or on) the volume the mesh encloses, whatever the
   // orientation of its normals. Throws MeshError unless has_volume().
   bool contains(const Eigen::Vector3d& p) const;

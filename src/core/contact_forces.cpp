@@ -1,9 +1,11 @@
 // The contact kernels of Simulation: particle pairs from the neighbour list and
-// particle–wall contacts from the walls' queries.
+// particle–wall contacts from the walls' queries, in one parallel region per
+// step over the parts of Simulation::Partition.
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/simulation.hpp"
 
@@ -15,197 +17,271 @@ using models::Effects;
 
 namespace {
 
-// Where one contact's forces go: either the shared arrays (one thread) or a
-// thread's private buffers (reduced afterwards).
-struct ForceSink {
-  Vec3* force;
-  Vec3* torque;
-  Vec3* rolling;
-  double* resistance;
-};
-
-void zero(std::vector<Vec3>& v, std::size_t n) {
-  v.assign(n, Vec3::Zero());
+std::uint32_t lower_index(const std::array<std::uint32_t, 2>& pair) {
+  return std::min(pair[0], pair[1]);
 }
 
 }  // namespace
 
-void Simulation::pair_forces() {
-  const int threads = config_.threads;
-  const std::size_t n = store_.size();
-  const double dt = config_.dt;
-  constexpr models::EffectMask gap_mask = Effects::gap_mask();
-  const auto& s = store_;
-#pragma omp parallel num_threads(threads)
-  {
-    ForceSink out{store_.force.data(), store_.torque.data(), store_.rolling_torque.data(),
-                  store_.rolling_resistance.data()};
-    if (threads > 1) {
-      auto& b = buffers_[omp_get_thread_num()];
-      zero(b.force, n);
-      zero(b.torque, n);
-      zero(b.rolling, n);
-      b.resistance.assign(n, 0.0);
-      out = ForceSink{b.force.data(), b.torque.data(), b.rolling.data(), b.resistance.data()};
+void Simulation::partition_pairs() {
+  const int parts = config_.threads;
+  const auto n = static_cast<std::uint32_t>(store_.size());
+  const auto& pairs = list_.pairs;
+  const std::size_t count = pairs.size();
+  // The build lists pairs by increasing lower index; a list in another order
+  // (none is written today) runs as one part, still correct.
+  bool sorted = true;
+  for (std::size_t p = 1; p < count && sorted; ++p)
+    sorted = lower_index(pairs[p - 1]) <= lower_index(pairs[p]);
+  auto& pt = partition_;
+  pt.first_index.assign(parts + 1, n);
+  pt.first_pair.assign(parts + 1, count);
+  pt.spill_end.assign(parts, n);
+  pt.first_index[0] = 0;
+  pt.first_pair[0] = 0;
+  for (int t = 1; t < parts && sorted; ++t) {
+    // Equal pair counts per part; without pairs, equal particle counts.
+    std::uint32_t first = static_cast<std::uint32_t>(std::uint64_t{n} * t / parts);
+    if (count > 0) {
+      const std::size_t target = count * static_cast<std::size_t>(t) / parts;
+      first = target < count ? lower_index(pairs[target]) : n;
     }
-#pragma omp for schedule(static)
-    for (std::size_t p = 0; p < list_.size(); ++p) {
-      const auto [a, b] = list_.pairs[p];
-      const Vec3 d = s.position[a] - s.position[b];
-      const double ra = s.radius[a], rb = s.radius[b];
-      const double touch = ra + rb;
-      const double dist2 = d.squaredNorm();
-      const models::PairModel& pm = pairs_.get(s.material[a], s.material[b]);
-      const double reach = (pm.mask & gap_mask) ? touch + pm.range : touch;
-      if (dist2 >= reach * reach) {
-        if (list_.holds_state[p]) {
-          Effects::reset(list_.history[p]);
-          list_.holds_state[p] = 0;
-        }
-        continue;
-      }
-      const double dist = std::sqrt(dist2);
-      ContactKinematics k;
-      k.normal = d / dist;
-      k.overlap = touch - dist;
-      k.lever_i = ra - 0.5 * k.overlap;
-      k.lever_j = rb - 0.5 * k.overlap;
-      k.relative_velocity = s.velocity[a] - s.velocity[b] -
-                            (k.lever_i * s.omega[a] + k.lever_j * s.omega[b]).cross(k.normal);
-      k.damping_velocity =
-          s.velocity_predicted[a] - s.velocity_predicted[b] -
-          (k.lever_i * s.omega_predicted[a] + k.lever_j * s.omega_predicted[b]).cross(k.normal);
-      k.omega_i = s.omega[a];
-      k.omega_j = s.omega[b];
-      k.radius_i = ra;
-      k.radius_j = rb;
-      k.r_eff = ra * rb / touch;
-      k.m_eff = s.mass[a] * s.mass[b] / (s.mass[a] + s.mass[b]);
-      k.dt = dt;
-      k.wall = false;
-      ContactResult r;
-      Effects::evaluate(k, pm.mask, pm.params, list_.history[p], r);
-      list_.holds_state[p] = k.overlap > 0.0 || r.holds_state;
-      const Vec3 f = r.normal_total() * k.normal + r.tangential;
-      const Vec3 n_x_ft = k.normal.cross(r.tangential);
-      out.force[a] += f;
-      out.force[b] -= f;
-      out.torque[a] += r.torque_i - k.lever_i * n_x_ft;
-      out.torque[b] += r.torque_j - k.lever_j * n_x_ft;
-      out.rolling[a] += r.rolling_i;
-      out.rolling[b] += r.rolling_j;
-      out.resistance[a] += r.resistance_i;
-      out.resistance[b] += r.resistance_j;
-    }
+    first = std::max(first, pt.first_index[t - 1]);
+    pt.first_index[t] = first;
+    auto begin = pairs.begin() + static_cast<std::ptrdiff_t>(pt.first_pair[t - 1]);
+    pt.first_pair[t] = static_cast<std::size_t>(
+        std::lower_bound(begin, pairs.end(), first,
+                         [](const auto& pr, std::uint32_t i) { return lower_index(pr) < i; }) -
+        pairs.begin());
   }
+  for (int t = 0; t < parts; ++t) {
+    std::uint32_t end = pt.first_index[t + 1];
+    for (std::size_t p = pt.first_pair[t]; p < pt.first_pair[t + 1]; ++p)
+      end = std::max(end, std::max(pairs[p][0], pairs[p][1]) + 1);
+    pt.spill_end[t] = end;
+    auto& b = buffers_[t];
+    const std::size_t spill = end - pt.first_index[t + 1];
+    b.force.resize(spill);
+    b.torque.resize(spill);
+    b.rolling.resize(spill);
+    b.resistance.resize(spill);
+  }
+  pt.valid = true;
 }
 
-void Simulation::reduce_buffers() {
-  const std::size_t n = store_.size();
-  const int threads = config_.threads;
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 f = Vec3::Zero(), t = Vec3::Zero(), r = Vec3::Zero();
-    double m = 0.0;
-    for (int k = 0; k < threads; ++k) {
-      f += buffers_[k].force[i];
-      t += buffers_[k].torque[i];
-      r += buffers_[k].rolling[i];
-      m += buffers_[k].resistance[i];
-    }
-    store_.force[i] = f;
-    store_.torque[i] = t;
-    store_.rolling_torque[i] = r;
-    store_.rolling_resistance[i] = m;
-  }
-}
-
-void Simulation::wall_forces() {
-  if (walls_.empty()) return;
-  const std::size_t n = store_.size();
-  const double margin = pairs_.max_range();
-  const double dt = config_.dt;
-  const int wall_count = static_cast<int>(walls_.size());
-  auto& s = store_;
+void Simulation::forces_and_kick(double h) {
+  if (!partition_.valid) partition_pairs();
+  const int parts = config_.threads;
+  for (auto& b : buffers_) std::fill(b.walls.begin(), b.walls.end(), WallLoad{});
   slots_next_.resize(slots_.size());
-#pragma omp parallel num_threads(config_.threads)
+  slot_count_next_.resize(slot_count_.size(), 0);
+  int bad = 0;
+#pragma omp parallel num_threads(parts) reduction(| : bad)
   {
-    auto& loads = buffers_[omp_get_thread_num()].walls;
-    std::fill(loads.begin(), loads.end(), WallLoad{});
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      WallHit hits[kWallSlots];
-      int hit_wall[kWallSlots];
-      int count = 0;
-      const Vec3 x = s.position[i];
-      const double radius = s.radius[i];
-      for (int w = 0; w < wall_count && count < kWallSlots; ++w) {
-        if (!walls_[w]->may_touch(x, radius + margin)) continue;
-        const int m = walls_[w]->find(x, radius, margin, hits + count, kWallSlots - count);
-        for (int h = count; h < count + m; ++h) hit_wall[h] = w;
-        count += m;
-      }
-      WallSlot* old_slots = &slots_[i * kWallSlots];
-      WallSlot* new_slots = &slots_next_[i * kWallSlots];
-      for (int k = 0; k < kWallSlots; ++k) new_slots[k] = WallSlot{};
-      unsigned used = 0;
-      int kept = 0;
-      for (int h = 0; h < count; ++h) {
-        // History follows the contact of the same wall whose normal is closest
-        // (so it survives a move from one triangle to its neighbour).
-        int best = -1;
-        double best_dot = 0.7;
-        for (int k = 0; k < kWallSlots; ++k) {
-          if ((used >> k & 1u) || old_slots[k].wall != hit_wall[h]) continue;
-          const double c = old_slots[k].normal.dot(hits[h].normal);
-          if (c > best_dot) best_dot = c, best = k;
+    const int thread = omp_get_thread_num(), stride = omp_get_num_threads();
+    for (int t = thread; t < parts; t += stride) {
+      clear_own_forces(t);
+      pair_forces(t);
+    }
+#pragma omp barrier
+    for (int t = thread; t < parts; t += stride) {
+      add_spills(t);
+      WallLoad* loads = buffers_[t].walls.data();
+      for (std::uint32_t i = partition_.first_index[t]; i < partition_.first_index[t + 1]; ++i) {
+        if (!walls_.empty()) wall_forces(i, loads);
+        if (h > 0.0) {
+          kick(i, h);
+          bad |= !state_ok(i);
         }
-        Effects::States state{};
-        if (best >= 0) {
-          used |= 1u << best;
-          state = old_slots[best].state;
-        }
-        const Wall& wall = *walls_[hit_wall[h]];
-        const models::PairModel& pm = pairs_.get(s.material[i], wall.material());
-        ContactKinematics k;
-        k.normal = hits[h].normal;
-        k.overlap = radius - hits[h].distance;
-        k.lever_i = radius - 0.5 * k.overlap;
-        k.lever_j = 0.0;
-        const Vec3 contact = x - k.lever_i * k.normal;
-        k.relative_velocity =
-            s.velocity[i] - k.lever_i * s.omega[i].cross(k.normal) - wall.velocity_at(contact);
-        k.damping_velocity = s.velocity_predicted[i] -
-                             k.lever_i * s.omega_predicted[i].cross(k.normal) -
-                             wall.velocity_at(contact);
-        k.omega_i = s.omega[i];
-        k.omega_j = wall.angular_velocity();
-        k.radius_i = radius;
-        k.radius_j = 0.0;
-        k.r_eff = radius;
-        k.m_eff = s.mass[i];
-        k.dt = dt;
-        k.wall = true;
-        ContactResult r;
-        Effects::evaluate(k, pm.mask, pm.params, state, r);
-        if (k.overlap > 0.0 || r.holds_state)
-          new_slots[kept++] = WallSlot{hit_wall[h], k.normal, state};
-        const Vec3 f = r.normal_total() * k.normal + r.tangential;
-        s.force[i] += f;
-        s.torque[i] += r.torque_i - k.lever_i * k.normal.cross(r.tangential);
-        s.rolling_torque[i] += r.rolling_i;
-        s.rolling_resistance[i] += r.resistance_i;
-        loads[hit_wall[h]].force -= f;
-        loads[hit_wall[h]].torque -= contact.cross(f);
       }
     }
   }
-  slots_.swap(slots_next_);
+  if (!walls_.empty()) {
+    slots_.swap(slots_next_);
+    slot_count_.swap(slot_count_next_);
+  }
+  for (auto& l : wall_loads_) l = WallLoad{};
   for (const auto& b : buffers_)
-    for (int w = 0; w < wall_count; ++w) {
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
       wall_loads_[w].force += b.walls[w].force;
       wall_loads_[w].torque += b.walls[w].torque;
     }
+  if (bad) check_state();
+}
+
+void Simulation::clear_own_forces(int part) {
+  auto& s = store_;
+  for (std::uint32_t i = partition_.first_index[part]; i < partition_.first_index[part + 1]; ++i) {
+    s.force[i].setZero();
+    s.torque[i].setZero();
+    s.rolling_torque[i].setZero();
+    s.rolling_resistance[i] = 0.0;
+  }
+  auto& b = buffers_[part];
+  std::fill(b.force.begin(), b.force.end(), Vec3::Zero());
+  std::fill(b.torque.begin(), b.torque.end(), Vec3::Zero());
+  std::fill(b.rolling.begin(), b.rolling.end(), Vec3::Zero());
+  std::fill(b.resistance.begin(), b.resistance.end(), 0.0);
+}
+
+void Simulation::pair_forces(int part) {
+  const double dt = config_.dt;
+  constexpr models::EffectMask gap_mask = Effects::gap_mask();
+  auto& s = store_;
+  auto& b = buffers_[part];
+  const std::uint32_t own_end = partition_.first_index[part + 1];
+  // Adds one particle's share: its own part writes the arrays, a later part's
+  // particle goes to the spill buffer.
+  auto add = [&](std::uint32_t i, const Vec3& f, const Vec3& t, const Vec3& r, double m) {
+    if (i < own_end) {
+      s.force[i] += f;
+      s.torque[i] += t;
+      s.rolling_torque[i] += r;
+      s.rolling_resistance[i] += m;
+    } else {
+      const std::uint32_t k = i - own_end;
+      b.force[k] += f;
+      b.torque[k] += t;
+      b.rolling[k] += r;
+      b.resistance[k] += m;
+    }
+  };
+  for (std::size_t p = partition_.first_pair[part]; p < partition_.first_pair[part + 1]; ++p) {
+    const auto [ia, ib] = list_.pairs[p];
+    const Vec3 d = s.position[ia] - s.position[ib];
+    const double ra = s.radius[ia], rb = s.radius[ib];
+    const double touch = ra + rb;
+    const double dist2 = d.squaredNorm();
+    const models::PairModel& pm = pairs_.get(s.material[ia], s.material[ib]);
+    const double reach = (pm.mask & gap_mask) ? touch + pm.range : touch;
+    if (dist2 >= reach * reach) {
+      if (list_.holds_state[p]) {
+        Effects::reset(list_.history[p]);
+        list_.holds_state[p] = 0;
+      }
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    ContactKinematics k;
+    k.normal = d / dist;
+    k.overlap = touch - dist;
+    k.lever_i = ra - 0.5 * k.overlap;
+    k.lever_j = rb - 0.5 * k.overlap;
+    k.relative_velocity = s.velocity[ia] - s.velocity[ib] -
+                          (k.lever_i * s.omega[ia] + k.lever_j * s.omega[ib]).cross(k.normal);
+    k.damping_velocity =
+        s.velocity_predicted[ia] - s.velocity_predicted[ib] -
+        (k.lever_i * s.omega_predicted[ia] + k.lever_j * s.omega_predicted[ib]).cross(k.normal);
+    k.omega_i = s.omega[ia];
+    k.omega_j = s.omega[ib];
+    k.radius_i = ra;
+    k.radius_j = rb;
+    k.r_eff = ra * rb / touch;
+    k.m_eff = s.mass[ia] * s.mass[ib] / (s.mass[ia] + s.mass[ib]);
+    k.dt = dt;
+    k.wall = false;
+    ContactResult r;
+    Effects::evaluate(k, pm.mask, pm.params, list_.history[p], r);
+    list_.holds_state[p] = k.overlap > 0.0 || r.holds_state;
+    const Vec3 f = r.normal_total() * k.normal + r.tangential;
+    const Vec3 n_x_ft = k.normal.cross(r.tangential);
+    add(ia, f, r.torque_i - k.lever_i * n_x_ft, r.rolling_i, r.resistance_i);
+    add(ib, -f, r.torque_j - k.lever_j * n_x_ft, r.rolling_j, r.resistance_j);
+  }
+}
+
+void Simulation::add_spills(int part) {
+  const auto& pt = partition_;
+  const std::uint32_t lo = pt.first_index[part], hi = pt.first_index[part + 1];
+  auto& s = store_;
+  for (int u = 0; u < part; ++u) {
+    const std::uint32_t base = pt.first_index[u + 1];
+    const std::uint32_t from = std::max(lo, base), to = std::min(hi, pt.spill_end[u]);
+    const auto& b = buffers_[u];
+    for (std::uint32_t i = from; i < to; ++i) {
+      s.force[i] += b.force[i - base];
+      s.torque[i] += b.torque[i - base];
+      s.rolling_torque[i] += b.rolling[i - base];
+      s.rolling_resistance[i] += b.resistance[i - base];
+    }
+  }
+}
+
+void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
+  const double margin = pairs_.max_range();
+  const int wall_count = static_cast<int>(walls_.size());
+  auto& s = store_;
+  WallHit hits[kWallSlots];
+  int hit_wall[kWallSlots];
+  int count = 0;
+  const Vec3 x = s.position[i];
+  const double radius = s.radius[i];
+  for (int w = 0; w < wall_count && count < kWallSlots; ++w) {
+    if (!walls_[w]->may_touch(x, radius + margin)) continue;
+    const int m = walls_[w]->find_for(i, x, radius, margin, hits + count, kWallSlots - count);
+    for (int h = count; h < count + m; ++h) hit_wall[h] = w;
+    count += m;
+  }
+  const WallSlot* old_slots = &slots_[i * kWallSlots];
+  WallSlot* new_slots = &slots_next_[i * kWallSlots];
+  const int old_count = slot_count_[i];
+  // Slots beyond the count stay at their defaults: only the used ones need clearing.
+  for (int k = 0; k < slot_count_next_[i]; ++k) new_slots[k] = WallSlot{};
+  if (count == 0 && old_count == 0) {
+    slot_count_next_[i] = 0;
+    return;
+  }
+  unsigned used = 0;
+  int kept = 0;
+  for (int h = 0; h < count; ++h) {
+    // History follows the contact of the same wall whose normal is closest
+    // (so it survives a move from one triangle to its neighbour).
+    int best = -1;
+    double best_dot = 0.7;
+    for (int k = 0; k < old_count; ++k) {
+      if ((used >> k & 1u) || old_slots[k].wall != hit_wall[h]) continue;
+      const double c = old_slots[k].normal.dot(hits[h].normal);
+      if (c > best_dot) best_dot = c, best = k;
+    }
+    Effects::States state{};
+    if (best >= 0) {
+      used |= 1u << best;
+      state = old_slots[best].state;
+    }
+    const Wall& wall = *walls_[hit_wall[h]];
+    const models::PairModel& pm = pairs_.get(s.material[i], wall.material());
+    ContactKinematics k;
+    k.normal = hits[h].normal;
+    k.overlap = radius - hits[h].distance;
+    k.lever_i = radius - 0.5 * k.overlap;
+    k.lever_j = 0.0;
+    const Vec3 contact = x - k.lever_i * k.normal;
+    k.relative_velocity =
+        s.velocity[i] - k.lever_i * s.omega[i].cross(k.normal) - wall.velocity_at(contact);
+    k.damping_velocity = s.velocity_predicted[i] -
+                         k.lever_i * s.omega_predicted[i].cross(k.normal) -
+                         wall.velocity_at(contact);
+    k.omega_i = s.omega[i];
+    k.omega_j = wall.angular_velocity();
+    k.radius_i = radius;
+    k.radius_j = 0.0;
+    k.r_eff = radius;
+    k.m_eff = s.mass[i];
+    k.dt = config_.dt;
+    k.wall = true;
+    ContactResult r;
+    Effects::evaluate(k, pm.mask, pm.params, state, r);
+    if (k.overlap > 0.0 || r.holds_state)
+      new_slots[kept++] = WallSlot{hit_wall[h], k.normal, state};
+    const Vec3 f = r.normal_total() * k.normal + r.tangential;
+    s.force[i] += f;
+    s.torque[i] += r.torque_i - k.lever_i * k.normal.cross(r.tangential);
+    s.rolling_torque[i] += r.rolling_i;
+    s.rolling_resistance[i] += r.resistance_i;
+    loads[hit_wall[h]].force -= f;
+    loads[hit_wall[h]].torque -= contact.cross(f);
+  }
+  slot_count_next_[i] = static_cast<std::uint8_t>(kept);
 }
 
 }  // namespace wetmix::core

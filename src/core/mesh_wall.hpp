@@ -5,7 +5,10 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/walls.hpp"
 #include "geometry/mesh_scene.hpp"
@@ -27,6 +30,14 @@ class MeshWall final : public Wall {
   // False when the sphere of radius `reach` around `centre` misses the body's
   // world bounding box (a broad phase: such particles are never queried).
   bool may_touch(const Vec3& centre, double reach) const override;
+  // find() from the triangles cached for the particle: Embree is asked again
+  // only when the particle has moved, in the body frame, further than the skin
+  // from where they were gathered (with radius + margin + skin).
+  int find_for(std::size_t particle, const Vec3& centre, double radius, double margin, WallHit* out,
+               int max) override;
+  void reset_particles(std::size_t particles, double skin) override;
+  // Off: find_for asks Embree every time (the same contacts; for comparisons).
+  void use_triangle_cache(bool on) { cache_enabled_ = on; }
 
   const geometry::Pose& pose() const { return pose_; }
   const geometry::Twist& twist() const { return twist_; }
@@ -41,6 +52,23 @@ class MeshWall final : public Wall {
   geometry::Pose pose_;
   geometry::Twist twist_;
   Eigen::AlignedBox3d world_bounds_;
+
+  // The triangles within `reach` of `centre` (body frame); reach < 0: none gathered.
+  static constexpr int kCachedTriangles = 14;
+  struct TriangleCache {
+    Vec3 centre = Vec3::Zero();
+    double reach = -1.0;
+    std::uint16_t count = 0;
+    bool overflow = false;  // more than kCachedTriangles: ask Embree every time
+    std::array<std::uint32_t, kCachedTriangles> triangles{};
+  };
+  std::vector<TriangleCache> cache_;
+  double cache_skin_ = 0.0;
+  double cache_slack_ = 0.0;  // round-off allowance on the reach test
+  bool cache_enabled_ = true;
+
+  void gather(TriangleCache& cache, const Vec3& centre_body, double reach) const;
+  int to_hits(std::vector<geometry::SurfaceContact>& contacts, WallHit* out, int max) const;
 };
 
 // The axis-aligned box around `body` (body frame) placed at `pose`: the box of

@@ -23,6 +23,7 @@ std::uint32_t Simulation::add_particle(const Vec3& x, double radius, int materia
   const double density = materials_.at(material).props.density;
   const auto id = store_.add(x, radius, density, material, v, w);
   slots_.resize(store_.size() * kWallSlots);
+  slot_count_.resize(store_.size(), 0);
   max_radius_ = std::max(max_radius_, radius);
   min_radius_ = store_.size() == 1 ? radius : std::min(min_radius_, radius);
   list_valid_ = false;
@@ -43,11 +44,26 @@ void Simulation::resume_at(double time, std::uint64_t steps) {
   steps_ = steps;
   max_radius_ = 0.0;
   min_radius_ = store_.size() ? store_.radius[0] : 0.0;
-  for (double r : store_.radius) max_radius_ = std::max(max_radius_, r), min_radius_ = std::min(min_radius_, r);
+  for (double r : store_.radius)
+    max_radius_ = std::max(max_radius_, r), min_radius_ = std::min(min_radius_, r);
   slots_.resize(store_.size() * kWallSlots);
-  for (auto& w : walls_) w->update(time_);
+  count_used_slots();
+  for (auto& w : walls_) {
+    w->update(time_);
+    w->reset_particles(store_.size(), config_.skin);
+  }
   list_valid_ = true;
+  partition_.valid = false;
   forces_ready_ = true;
+}
+
+void Simulation::count_used_slots() {
+  slot_count_.assign(store_.size(), 0);
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    while (slot_count_[i] < kWallSlots && slots_[i * kWallSlots + slot_count_[i]].wall >= 0)
+      ++slot_count_[i];
+  slots_next_.assign(slots_.size(), WallSlot{});
+  slot_count_next_.assign(store_.size(), 0);
 }
 
 std::size_t Simulation::contact_count() const {
@@ -67,18 +83,17 @@ double Simulation::kinetic_energy() const {
 void Simulation::step() {
   if (!forces_ready_) {
     for (auto& w : walls_) w->update(time_);
-    compute_forces();
+    if (needs_rebuild()) rebuild();
+    forces_and_kick(0.0);
     forces_ready_ = true;
   }
   const double dt = config_.dt;
-  kick(0.5 * dt);
-  drift();
+  const bool moved = kick_and_drift(0.5 * dt);
   time_ += dt;
   ++steps_;
   for (auto& w : walls_) w->update(time_);
-  compute_forces();
-  kick(0.5 * dt);
-  check_state();
+  if (moved || !list_valid_ || reference_.size() != store_.size()) rebuild();
+  forces_and_kick(0.5 * dt);
 }
 
 void Simulation::run(std::uint64_t steps) {
@@ -89,12 +104,9 @@ bool Simulation::needs_rebuild() const {
   if (!list_valid_ || reference_.size() != store_.size()) return true;
   const double half = 0.5 * config_.skin;
   const double limit = half * half;
-  const std::size_t n = store_.size();
-  int moved = 0;
-#pragma omp parallel for num_threads(config_.threads) reduction(| : moved) schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    moved |= (store_.position[i] - reference_[i]).squaredNorm() > limit;
-  return moved != 0;
+  for (std::size_t i = 0; i < store_.size(); ++i)
+    if ((store_.position[i] - reference_[i]).squaredNorm() > limit) return true;
+  return false;
 }
 
 void Simulation::rebuild() {
@@ -102,69 +114,78 @@ void Simulation::rebuild() {
   const double extra = config_.skin + pairs_.max_range();
   carrier_.save(store_, list_);
   grid_.sort(store_, 2.0 * max_radius_ + extra);
-  // Wall-contact slots move with their particles.
+  // Wall-contact slots move with their particles; the old arrays, now the
+  // scratch, keep their counts, so what they hold is still known.
   const auto& order = grid_.order();
   slots_next_.resize(slots_.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
+  slot_count_next_.resize(slot_count_.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
     std::copy_n(slots_.begin() + order[k] * kWallSlots, kWallSlots,
                 slots_next_.begin() + k * kWallSlots);
+    slot_count_next_[k] = slot_count_[order[k]];
+  }
   slots_.swap(slots_next_);
+  slot_count_.swap(slot_count_next_);
   grid_.build_pairs(store_, extra, config_.threads, list_);
   carrier_.restore(store_, list_);
   reference_ = store_.position;
   list_valid_ = true;
+  partition_.valid = false;
+  for (auto& w : walls_) w->reset_particles(store_.size(), config_.skin);
   ++rebuilds_;
 }
 
-void Simulation::compute_forces() {
-  if (needs_rebuild()) rebuild();
-  store_.clear_forces();
-  for (auto& l : wall_loads_) l = WallLoad{};
-  pair_forces();
-  if (config_.threads > 1) reduce_buffers();
-  wall_forces();
-}
-
-void Simulation::kick(double h) {
-  const std::size_t n = store_.size();
-  const Vec3 g = config_.gravity;
+void Simulation::kick(std::size_t i, double h) {
   auto& s = store_;
-#pragma omp parallel for num_threads(config_.threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    s.velocity[i] += h * (s.force[i] * s.inv_mass[i] + g);
-    Vec3 w = s.omega[i] + h * s.inv_inertia[i] * s.torque[i];
-    // CDT torques may stop the spin component they oppose, never reverse it.
-    const Vec3 d = h * s.inv_inertia[i] * s.rolling_torque[i];
-    const double dn = d.norm();
-    if (dn > 0.0) {
-      const Vec3 u = d / dn;
-      const double along = w.dot(u);
-      if (along < 0.0 && dn > -along)
-        w -= along * u;
-      else
-        w += d;
-    }
-    // Type A: the summed magnitude acts against the current spin (physics.md §2 guard).
-    const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
-    if (m > 0.0) {
-      const double wn = w.norm();
-      w = wn <= m ? Vec3::Zero() : Vec3(w * (1.0 - m / wn));
-    }
-    s.omega[i] = w;
+  s.velocity[i] += h * (s.force[i] * s.inv_mass[i] + config_.gravity);
+  Vec3 w = s.omega[i] + h * s.inv_inertia[i] * s.torque[i];
+  // CDT torques may stop the spin component they oppose, never reverse it.
+  const Vec3 d = h * s.inv_inertia[i] * s.rolling_torque[i];
+  const double dn2 = d.squaredNorm();  // 0 unless CDT acts: no square root then
+  if (dn2 > 0.0) {
+    const double dn = std::sqrt(dn2);
+    const Vec3 u = d / dn;
+    const double along = w.dot(u);
+    if (along < 0.0 && dn > -along)
+      w -= along * u;
+    else
+      w += d;
   }
+  // Type A: the summed magnitude acts against the current spin (physics.md §2 guard).
+  const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
+  if (m > 0.0) {
+    const double wn = w.norm();
+    w = wn <= m ? Vec3::Zero() : Vec3(w * (1.0 - m / wn));
+  }
+  s.omega[i] = w;
 }
 
-void Simulation::drift() {
+bool Simulation::kick_and_drift(double h) {
   const std::size_t n = store_.size();
   const double dt = config_.dt;
   const Vec3 g = config_.gravity;
+  const double half = 0.5 * config_.skin;
+  const double limit = half * half;
+  const bool compare = reference_.size() == n;
   auto& s = store_;
-#pragma omp parallel for num_threads(config_.threads) schedule(static)
+  int moved = 0;
+#pragma omp parallel for num_threads(config_.threads) reduction(| : moved) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    kick(i, h);
     s.position[i] += dt * s.velocity[i];
     s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
     s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
+    if (compare) moved |= (s.position[i] - reference_[i]).squaredNorm() > limit;
   }
+  return moved != 0;
+}
+
+bool Simulation::state_ok(std::size_t i) const {
+  const auto& s = store_;
+  const double vmax2 = config_.max_speed * config_.max_speed;
+  return s.position[i].allFinite() && s.velocity[i].allFinite() && s.omega[i].allFinite() &&
+         s.velocity[i].squaredNorm() <= vmax2 &&
+         (!config_.domain || config_.domain->contains(s.position[i]));
 }
 
 void Simulation::check_state() const {

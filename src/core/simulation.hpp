@@ -100,15 +100,31 @@ class Simulation {
   PairList list_;
   HistoryCarrier carrier_;
   std::vector<Vec3> reference_;  // positions at the last rebuild
+  // Per particle kWallSlots slots, the used ones first (slot_count_), the rest
+  // at their defaults; slots_next_ is written while slots_ is read.
   std::vector<WallSlot> slots_, slots_next_;
+  std::vector<std::uint8_t> slot_count_, slot_count_next_;
   bool list_valid_ = false;
   bool forces_ready_ = false;
 
+  // The work of one step split into `threads` parts: part t owns the particle
+  // indices [first_index[t], first_index[t+1]) and the pairs
+  // [first_pair[t], first_pair[t+1]), those whose lower index it owns (the
+  // list is built in order of the lower index, neighbor_list.hpp). A pair's
+  // other particle may belong to a later part: that share goes to the part's
+  // spill buffer over [first_index[t+1], spill_end[t]), added by its owner
+  // after the pair loop. No reduction over all particles, no write races.
+  struct Partition {
+    std::vector<std::uint32_t> first_index, spill_end;
+    std::vector<std::size_t> first_pair;
+    bool valid = false;
+  };
   struct ThreadBuffers {
-    std::vector<Vec3> force, torque, rolling;
+    std::vector<Vec3> force, torque, rolling;  // spill: index − first_index[t+1]
     std::vector<double> resistance;
     std::vector<WallLoad> walls;
   };
+  Partition partition_;
   std::vector<ThreadBuffers> buffers_;
   std::vector<WallLoad> wall_loads_;
 
@@ -117,14 +133,21 @@ class Simulation {
   std::uint64_t rebuilds_ = 0;
   double max_radius_ = 0.0, min_radius_ = 0.0;
 
+  void count_used_slots();  // after a checkpoint restored slots_
   bool needs_rebuild() const;
   void rebuild();
-  void compute_forces();
-  void pair_forces();
-  void wall_forces();
-  void reduce_buffers();
-  void kick(double h);
-  void drift();
+  void partition_pairs();
+  // Forces at the current positions, then (h > 0) the closing half kick; throws
+  // InstabilityError when a particle's state went wrong.
+  void forces_and_kick(double h);
+  // Opening half kick and drift; true when a particle moved beyond half the skin.
+  bool kick_and_drift(double h);
+  void clear_own_forces(int part);
+  void pair_forces(int part);
+  void add_spills(int part);
+  void wall_forces(std::size_t i, WallLoad* loads);
+  void kick(std::size_t i, double h);
+  bool state_ok(std::size_t i) const;
   void check_state() const;
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <string>
 
 namespace wetmix::core {
@@ -32,6 +33,16 @@ class Wall {
   virtual Vec3 angular_velocity() const { return Vec3::Zero(); }
   // A bounding box beyond which no particle can touch (broad phase).
   virtual bool may_touch(const Vec3&, double) const { return true; }
+  // find() for particle index `particle`, which a wall may use to keep state
+  // per particle (MeshWall caches the triangles near it); the answer is the
+  // same as find()'s. Called concurrently for distinct particles.
+  virtual int find_for(std::size_t /*particle*/, const Vec3& centre, double radius, double margin,
+                       WallHit* out, int max) {
+    return find(centre, radius, margin, out, max);
+  }
+  // Particle indices changed (the arrays were reordered or grew): forget what
+  // find_for kept. `particles` is the new count, `skin` the Verlet skin.
+  virtual void reset_particles(std::size_t /*particles*/, double /*skin*/) {}
 
   const std::string& name() const { return name_; }
   int material() const { return material_; }

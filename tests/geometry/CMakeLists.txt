@@ -10,6 +10,7 @@ wetmix_test(geometry_tests
     test_point_in_mesh.cpp
     test_motion.cpp
     test_threads.cpp
+    test_triangle_cache.cpp
   LIBS wetmix_geometry OpenMP::OpenMP_CXX
   LABELS unit geometry)
 

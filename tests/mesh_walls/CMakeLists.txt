@@ -2,6 +2,6 @@
 # "Mesh walls in the DEM core").
 wetmix_test(test_mesh_walls
   SOURCES test_resting.cpp test_rolling.cpp test_box.cpp test_cylinder.cpp test_moving.cpp
-          test_history.cpp test_mesh_wall_unit.cpp
+          test_history.cpp test_mesh_wall_unit.cpp test_triangle_cache.cpp
   LIBS wetmix_core
   LABELS mesh_walls)

@@ -1,0 +1,84 @@
+// MeshWall's per-particle triangle cache changes nothing: grains stirred by a
+// turning blade in a closed box follow bit for bit the trajectories they follow
+// when every step asks Embree afresh (the cache only skips the BVH walk), on one
+// and on two threads.
+#include <gtest/gtest.h>
+
+#include "mesh_wall_fixture.hpp"
+
+using namespace wetmix;
+using namespace wetmix::testing;
+
+namespace {
+
+struct Outcome {
+  std::vector<Vec3> position, velocity, omega;  // by particle id
+  std::vector<core::WallLoad> loads;
+  std::uint64_t rebuilds = 0;
+};
+
+Outcome stir(bool cache, int threads) {
+  SimSetup setup;
+  setup.effect_names = {"hertz_mindlin", "rolling_friction"};
+  setup.contact = Contact{0.3, 0.5};
+  const auto base = make_sim(setup);
+  core::SimulationConfig cfg = base.config();
+  cfg.threads = threads;
+  core::Simulation run(base.materials(), base.pair_table(), cfg);
+  run.add_wall(mesh_wall(geometry::make_box(Vec3(-0.05, -0.05, -0.05), Vec3(0.05, 0.05, 0.05),
+                                            geometry::NormalDirection::Inward)));
+  geometry::MotionTimeline spin;
+  spin.add(geometry::Rotate{.axis = Vec3::UnitZ(), .angular_speed = 30.0});
+  run.add_wall(
+      mesh_wall(geometry::make_box(Vec3(-0.04, -0.003, -0.05), Vec3(0.04, 0.003, -0.02)), spin));
+  for (const auto& w : run.walls()) dynamic_cast<core::MeshWall&>(*w).use_triangle_cache(cache);
+  // Grains on a loose lattice above the blade, thrown down onto it.
+  for (int k = 0; k < 300; ++k) {
+    const Vec3 x(-0.039 + 0.0065 * (k % 13), -0.039 + 0.0065 * (k / 13 % 13),
+                 -0.01 + 0.0065 * (k / 169));
+    run.add_particle(x, kSandRadius, 0, Vec3(0, 0, -0.8));
+  }
+  run.run(3000);
+  Outcome o;
+  const auto& p = run.particles();
+  o.position.resize(p.size());
+  o.velocity.resize(p.size());
+  o.omega.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    o.position[p.id[i]] = p.position[i];
+    o.velocity[p.id[i]] = p.velocity[i];
+    o.omega[p.id[i]] = p.omega[i];
+  }
+  o.loads = run.wall_loads();
+  o.rebuilds = run.rebuild_count();
+  return o;
+}
+
+void expect_identical(const Outcome& a, const Outcome& b) {
+  ASSERT_EQ(a.position.size(), b.position.size());
+  for (std::size_t i = 0; i < a.position.size(); ++i) {
+    ASSERT_EQ(a.position[i], b.position[i]) << "particle " << i;
+    ASSERT_EQ(a.velocity[i], b.velocity[i]) << "particle " << i;
+    ASSERT_EQ(a.omega[i], b.omega[i]) << "particle " << i;
+  }
+  for (std::size_t w = 0; w < a.loads.size(); ++w) {
+    EXPECT_EQ(a.loads[w].force, b.loads[w].force);
+    EXPECT_EQ(a.loads[w].torque, b.loads[w].torque);
+  }
+  EXPECT_EQ(a.rebuilds, b.rebuilds);
+}
+
+}  // namespace
+
+TEST(MeshWallTriangleCache, SameTrajectoriesAsFreshQueries) {
+  const Outcome fresh = stir(false, 1);
+  const Outcome cached = stir(true, 1);
+  expect_identical(fresh, cached);
+  // The run does exercise the walls: the blade carries load, grains were rebuilt around.
+  EXPECT_GT(fresh.loads[1].force.norm(), 0.0);
+  EXPECT_GT(fresh.rebuilds, 3u);
+}
+
+TEST(MeshWallTriangleCache, SameTrajectoriesOnTwoThreads) {
+  expect_identical(stir(false, 2), stir(true, 2));
+}
