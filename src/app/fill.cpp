@@ -29,16 +29,28 @@ FillPlan::FillPlan(const casefile::CaseSpec& spec, std::uint64_t seed,
     const double d_max = *std::max_element(p.diameters.begin(), p.diameters.end());
     const auto& region = fs.region.value;
     const int body = region.body_index;
-    p.sites = region_sites(
-        region, 0.5 * d_max, 1.05 * d_max, [&](const Vec3& x) { return inside(body, x); },
-        body >= 0 ? body_bounds(body) : Eigen::AlignedBox3d());
+    // Sites a pitch apart, kept half a pitch inside the region, each moved at random within its
+    // cell's free play (pitch − d_max)/2 per axis: still no overlap, but no perfect lattice, whose
+    // symmetric stacks stand up by themselves and never pack.
+    const double pitch = 1.05 * d_max;
+    const auto in_body = [&](const Vec3& x) { return inside(body, x); };
+    const auto bounds = body >= 0 ? body_bounds(body) : Eigen::AlignedBox3d();
+    const bool random = fs.packing.value == "random";
+    p.sites =
+        random ? random_region_sites(region, 0.5 * d_max, p.diameters.size(), in_body, bounds, rng)
+               : region_sites(region, 0.5 * pitch, pitch, in_body, bounds);
     if (p.sites.size() < p.diameters.size())
-      throw spec.error_at(fs.region.line, fmt::format("fill[{}].region", p.name),
-                          fmt::format("holds at most {} particles of diameter {:g} m on a loose "
-                                      "lattice; the fill asks for {} — enlarge the region or "
-                                      "pour at a rate",
-                                      p.sites.size(), d_max, p.diameters.size()));
+      throw spec.error_at(
+          fs.region.line, fmt::format("fill[{}].region", p.name),
+          fmt::format("holds at most {} particles of diameter {:g} m {}; the "
+                      "fill asks for {} — enlarge the region or pour at a rate",
+                      p.sites.size(), d_max, random ? "placed at random" : "on a loose lattice",
+                      p.diameters.size()));
     std::shuffle(p.sites.begin(), p.sites.end(), rng);
+    if (!random) {
+      std::uniform_real_distribution<double> play(-0.5 * (pitch - d_max), 0.5 * (pitch - d_max));
+      for (Vec3& x : p.sites) x += Vec3(play(rng), play(rng), play(rng));
+    }
     fills_.push_back(std::move(p));
   }
 }

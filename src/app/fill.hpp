@@ -27,6 +27,15 @@ std::vector<core::Vec3> region_sites(const casefile::RegionSpec& region, double 
                                      const std::function<bool(const core::Vec3&)>& inside,
                                      const Eigen::AlignedBox3d& body_bounds);
 
+// Random sequential addition (Widom 1966; Feder 1980): uniform positions in the region, each
+// kept when no kept centre is closer than 2 r (1 % play); up to COUNT sites, fewer when the
+// region is too full (RSA of spheres jams near a solid fraction of 0.38, Torquato 2002 §12).
+std::vector<core::Vec3> random_region_sites(const casefile::RegionSpec& region, double radius,
+                                            std::size_t count,
+                                            const std::function<bool(const core::Vec3&)>& inside,
+                                            const Eigen::AlignedBox3d& body_bounds,
+                                            std::mt19937_64& rng);
+
 struct PendingFill {
   std::string name;
   int line = 0;

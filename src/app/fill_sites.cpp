@@ -1,7 +1,10 @@
 // Size sampling and lattice sites for fills.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <unordered_map>
 
 #include "app/fill.hpp"
 
@@ -114,6 +117,80 @@ std::vector<Vec3> region_sites(const casefile::RegionSpec& region, double r, dou
       box_sites(lo, hi, r, pitch, inside, out);
       break;
     }
+  }
+  return out;
+}
+
+}  // namespace wetmix::app
+
+namespace wetmix::app {
+namespace {
+
+// A uniform point of the region where a sphere of radius r fits (rejection for `inside`).
+std::optional<Vec3> random_point(const casefile::RegionSpec& region, double r,
+                                 const std::function<bool(const Vec3&)>& inside,
+                                 const Eigen::AlignedBox3d& bounds, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  switch (region.type) {
+    case casefile::RegionType::box: {
+      const Vec3 lo = region.box.min + Vec3::Constant(r), hi = region.box.max - Vec3::Constant(r);
+      if ((hi.array() < lo.array()).any()) return std::nullopt;
+      return Vec3(lo.x() + (hi.x() - lo.x()) * u01(rng), lo.y() + (hi.y() - lo.y()) * u01(rng),
+                  lo.z() + (hi.z() - lo.z()) * u01(rng));
+    }
+    case casefile::RegionType::cylinder: {
+      const Vec3 axis = region.axis.normalized();
+      const auto [u, v] = frame_of(axis);
+      const double reach = region.radius - r, span = region.height - 2.0 * r;
+      if (reach < 0.0 || span < 0.0) return std::nullopt;
+      const double rho = reach * std::sqrt(u01(rng)), phi = 2.0 * std::numbers::pi * u01(rng);
+      return region.base + (r + span * u01(rng)) * axis + rho * std::cos(phi) * u +
+             rho * std::sin(phi) * v;
+    }
+    case casefile::RegionType::inside: {
+      Vec3 lo = bounds.min(), hi = bounds.max();
+      if (region.clip) lo = lo.cwiseMax(region.clip->min), hi = hi.cwiseMin(region.clip->max);
+      const Vec3 x(lo.x() + (hi.x() - lo.x()) * u01(rng), lo.y() + (hi.y() - lo.y()) * u01(rng),
+                   lo.z() + (hi.z() - lo.z()) * u01(rng));
+      if (!inside(x)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+      return x;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<Vec3> random_region_sites(const casefile::RegionSpec& region, double r,
+                                      std::size_t count,
+                                      const std::function<bool(const Vec3&)>& inside,
+                                      const Eigen::AlignedBox3d& bounds, std::mt19937_64& rng) {
+  const double gap = 2.02 * r;  // centre distance with 1 % play
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
+  const auto cell_of = [&](const Vec3& x) {
+    return (x / gap).array().floor().cast<std::int64_t>();
+  };
+  const auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791);
+  };
+  std::vector<Vec3> out;
+  const std::size_t attempts = 1000 * count + 1000;
+  for (std::size_t a = 0; a < attempts && out.size() < count; ++a) {
+    const auto x = random_point(region, r, inside, bounds, rng);
+    if (!x) break;
+    if (!x->allFinite()) continue;
+    const auto c = cell_of(*x);
+    bool free = true;
+    for (int i = -1; i <= 1 && free; ++i)
+      for (int j = -1; j <= 1 && free; ++j)
+        for (int k = -1; k <= 1 && free; ++k) {
+          const auto it = grid.find(key(c.x() + i, c.y() + j, c.z() + k));
+          if (it == grid.end()) continue;
+          for (std::size_t q : it->second) free = free && (out[q] - *x).norm() >= gap;
+        }
+    if (!free) continue;
+    grid[key(c.x(), c.y(), c.z())].push_back(out.size());
+    out.push_back(*x);
   }
   return out;
 }

@@ -165,6 +165,7 @@ struct FillSpec {
   Sourced<double> start;                // s
   std::optional<Sourced<double>> rate;  // particles/s; empty = all at once
   Sourced<Vec3> velocity;               // m/s
+  Sourced<std::string> packing;         // "lattice" (jittered loose lattice) or "random"
 };
 
 struct ParticleSpec {

@@ -131,6 +131,7 @@ FillSpec read_fill(TableReader& entry, const CaseSpec& spec) {
   }
   f.rate = entry.optional_number("rate", positive());
   f.velocity = entry.vec3("velocity", Vec3::Zero());
+  f.packing = entry.text("packing", "lattice", {"lattice", "random"});
   entry.reject_unknown();
   return f;
 }

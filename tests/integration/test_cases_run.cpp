@@ -12,9 +12,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json run_case(const std::string& name, const std::string& sets) {
+nlohmann::json run_case(const std::string& name, const std::string& sets,
+                        const std::string& file = "case.toml") {
   const auto dir = scratch_dir(name);
-  const auto r = run_wetmix("run " + (source_dir() / "cases" / name / "case.toml").string() +
+  const auto r = run_wetmix("run " + (source_dir() / "cases" / name / file).string() +
                                 " --quiet --output '" + (dir / "out").string() + "' " + sets,
                             dir);
   EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
@@ -50,4 +51,17 @@ TEST(ShippedCases, ReposePebbleGivesAHeapAndAnAngle) {
     EXPECT_GE(aor["crude_angle_deg"].get<double>(), 0.0);
     EXPECT_LE(aor["crude_angle_deg"].get<double>(), 90.0);
   }
+}
+
+// The cylinder lift must end as a heap, not as a standing column: a fill whose grains stack on a
+// perfect lattice stands by itself once the tube is gone (frictional, rolling-resistant spheres
+// on top of each other), which the random packing prevents. The probe (1000x softer, same
+// geometry) runs to its settle test: the deposit must be lower than half the 150 mm tube and spread
+// beyond the 52 mm tube radius.
+TEST(ShippedCases, ThePebbleColumnCollapsesWhenTheTubeIsLifted) {
+  const auto s = run_case("repose_pebble", "", "probe.toml");
+  const auto& aor = s["angle_of_repose"];
+  ASSERT_TRUE(aor.contains("height") && aor.contains("base_radius")) << aor.dump();
+  EXPECT_LT(aor["height"].get<double>(), 0.075);
+  EXPECT_GT(aor["base_radius"].get<double>(), 0.08);
 }
