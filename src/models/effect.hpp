@@ -48,6 +48,8 @@ struct CandidateForm {
   std::vector<std::pair<std::string, std::string>> fixed;  // key -> TOML value text
   std::vector<std::string> fitted;  // keys declared in EffectInfo::parameters
   bool reads_moisture = false;      // results depend on the materials' moisture
+  // Offered only to cases that enable these effects (an effect that modifies another's force).
+  std::vector<std::string> requires_effects = {};
 };
 
 struct EffectInfo {

@@ -108,7 +108,8 @@ EffectInfo SlurryCohesionLoss::info() {
       {"slurry_threshold", "1", 0.0, 0.0, 1.0, 0.0, 0.0, false, false,
        "capillary-to-slurry threshold w_t (dry basis); 0 = the paper's for the grain (§3.1.2)"}};
   // The threshold is the paper's; the width, which no measurement gives directly, is fitted.
-  i.diagnose_forms = {{"", {}, {"slurry_decay_width"}, true}};
+  // It fades linear_cohesion's from_moisture k: a candidate only where that is enabled.
+  i.diagnose_forms = {{"", {}, {"slurry_decay_width"}, true, {"linear_cohesion"}}};
   return i;
 }
 

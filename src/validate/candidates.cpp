@@ -183,6 +183,10 @@ std::vector<Candidate> enumerate_candidates(const CaseSpec& spec,
   std::vector<Candidate> out;
   for (const auto& e : effects) {
     for (const auto& form : e.diagnose_forms) {
+      const bool prerequisites =
+          std::all_of(form.requires_effects.begin(), form.requires_effects.end(),
+                      [&](const auto& r) { return enabled(spec, r); });
+      if (!prerequisites) continue;
       for (PairScope scope : {PairScope::particle, PairScope::wall}) {
         if (scope == PairScope::particle && e.attachment == models::Attachment::WallPairs) continue;
         if (scope == PairScope::wall && e.attachment == models::Attachment::ParticlePairs) continue;

@@ -83,8 +83,9 @@ Verdict judge(const Diagnosis& d);
 // diagnosis.md, diagnosis.json, residuals.png (diagnosis_report.cpp).
 void write_diagnosis(const Diagnosis& d);
 
-// With the winner enabled at its fitted values: CASE_DIR/case.diagnosed.toml (the study's full
-// case, not the probe) and STUDY_DIR/study.diagnosed.toml naming it; returns the study file.
+// With the winner enabled at its fitted values: CASE_DIR/<case>.diagnosed.toml (the study's full
+// case, not the probe; case.diagnosed.toml for case.toml) and STUDY_DIR/<study>.diagnosed.toml
+// naming it; returns the study file.
 std::filesystem::path apply_diagnosis(const Diagnosis& d, const CandidateResult& winner);
 
 }  // namespace wetmix::validate

@@ -33,7 +33,7 @@ int diagnose_command(DiagnoseCommandOptions o) {
     if (o.diagnose.apply) {
       if (d.verdict.kind == "effect" || d.verdict.kind == "indistinguishable")
         std::fprintf(stderr, "diagnose: wrote %s; run `wetmix compare` on it\n",
-                     (study.dir / "study.diagnosed.toml").c_str());
+                     (study.dir / (study.file.stem().string() + ".diagnosed.toml")).c_str());
       else
         std::fprintf(stderr, "diagnose: nothing applied (verdict: %s)\n", d.verdict.kind.c_str());
     }

@@ -37,7 +37,8 @@ std::filesystem::path apply_diagnosis(const Diagnosis& d, const CandidateResult&
       d.study.file.filename().string(), winner.candidate.description(), winner.candidate.id,
       case_file.filename().string());
   for (const auto& o : overrides) header += "#   " + o + "\n";
-  const auto diagnosed_case = case_file.parent_path() / "case.diagnosed.toml";
+  const auto diagnosed_case =
+      case_file.parent_path() / (case_file.stem().string() + ".diagnosed.toml");
   write_file_atomic(diagnosed_case, header + toml_text(root) + "\n");
   casefile::load_case(diagnosed_case);  // it must read back as a valid case
 
@@ -45,7 +46,7 @@ std::filesystem::path apply_diagnosis(const Diagnosis& d, const CandidateResult&
   auto* s = study["study"].as_table();
   const auto relative = std::filesystem::relative(diagnosed_case, d.study.dir);
   s->insert_or_assign("case", relative.generic_string());
-  const auto diagnosed_study = d.study.dir / "study.diagnosed.toml";
+  const auto diagnosed_study = d.study.dir / (d.study.file.stem().string() + ".diagnosed.toml");
   write_file_atomic(diagnosed_study,
                     fmt::format("# {} with the case diagnosed by `wetmix diagnose --apply`.\n",
                                 d.study.file.filename().string()) +

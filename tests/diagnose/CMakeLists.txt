@@ -12,3 +12,11 @@ if(TARGET wetmix)
   target_compile_definitions(diagnose_hidden_effect_tests PRIVATE WETMIX_EXE="$<TARGET_FILE:wetmix>")
   add_dependencies(diagnose_hidden_effect_tests wetmix)
 endif()
+
+# The generator as a program, for scripts/diagnose_demo.sh.
+if(TARGET wetmix)
+  add_executable(wetmix_generate_measurements generate_main.cpp hidden_effects.cpp)
+  target_link_libraries(wetmix_generate_measurements PRIVATE wetmix_validate fmt::fmt
+                        wetmix_warnings)
+  target_include_directories(wetmix_generate_measurements PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

@@ -76,6 +76,20 @@ TEST(Candidates, FromMoistureFormsFixTheirKeyAndReadTheMoisture) {
   EXPECT_TRUE(case_reads_moisture(wet, models::effect_infos()));
 }
 
+TEST(Candidates, AFormThatModifiesAnotherEffectNeedsItEnabled) {
+  const auto dry = enumerate_candidates(rolling_case(), models::effect_infos());
+  EXPECT_EQ(find(dry, "slurry_cohesion_loss@particle"), nullptr);
+  const auto wet = casefile::load_case(std::filesystem::path(WETMIX_SOURCE_DIR) /
+                                       "tests/diagnose/data/generator/collision_truth.toml");
+  const auto all = enumerate_candidates(wet, models::effect_infos());
+  EXPECT_NE(find(all, "slurry_cohesion_loss@particle"), nullptr);
+  // The case's own from_moisture cohesion is now a control: its wetting angle is re-fitted.
+  const Candidate* own = find(all, "linear_cohesion/from_moisture@particle");
+  ASSERT_NE(own, nullptr);
+  EXPECT_TRUE(own->control);
+  EXPECT_DOUBLE_EQ(own->parameters.front().baseline, 40.0);
+}
+
 TEST(Candidates, LogScaleParametersSpanTheirRangeGeometrically) {
   FitParameter p;
   p.low = 1e3, p.high = 1e7, p.log_scale = true;

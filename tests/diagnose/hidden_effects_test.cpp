@@ -70,6 +70,16 @@ HiddenEffect sliding() {
           0.3};
 }
 
+// An effect added after the registry was written (docs/adding-an-effect.md): the case has cohesion
+// from the moisture, the truth also loses it past the capillary-to-slurry threshold.
+HiddenEffect slurry() {
+  return {"slurry",
+          {data_dir() / "generator/slurry_truth.toml", "materials.ball.moisture", "moisture",
+           {0.002, 0.004, 0.006, 0.0075, 0.01, 0.015, 0.02, 0.03, 0.04}, "energy.total", 0.01, 2026},
+          "slurry_cohesion_loss@particle",
+          0.01};
+}
+
 class HiddenEffectTest : public ::testing::TestWithParam<HiddenEffect> {
  protected:
   fs::path dir;
@@ -122,7 +132,7 @@ TEST_P(HiddenEffectTest, DiagnoseNamesTheHiddenEffectAndTheErrorFalls) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Effects, HiddenEffectTest,
-                         ::testing::Values(rolling(), collision(), sliding()),
+                         ::testing::Values(rolling(), collision(), sliding(), slurry()),
                          [](const auto& info) { return info.param.name; });
 
 }  // namespace
