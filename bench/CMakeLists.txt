@@ -4,3 +4,8 @@ target_link_libraries(wetmix_bench_bed PRIVATE wetmix_core wetmix_warnings)
 # Mesh contacts against analytic walls: a 20 000-grain bed in a tessellated drum.
 add_executable(wetmix_bench_drum bench_drum.cpp)
 target_link_libraries(wetmix_bench_drum PRIVATE wetmix_core wetmix_warnings)
+# A shipped case built as `wetmix run` builds it, timed from a prepared state (bench/README.md).
+if(TARGET wetmix_runner)
+  add_executable(wetmix_bench_case bench_case.cpp bench_state.cpp)
+  target_link_libraries(wetmix_bench_case PRIVATE wetmix_runner wetmix_warnings)
+endif()
