@@ -21,8 +21,14 @@ double radians(double degrees) {
   return degrees * std::numbers::pi / 180.0;
 }
 
-// Side view, raised a little so the floor shows; the cone outline is exact for any eye.
+// Side view, raised a little so the floor shows, but by at most a third of the cone's slope:
+// from above the slope the outline generators fold onto the cone's back (tangent points near
+// the far rim) and no longer trace the heap's profile. The outline is exact for any eye.
 constexpr double kHeapElevationDeg = 12.0;
+
+double heap_elevation_deg(const std::optional<HeapCone>& cone) {
+  return cone ? std::min(kHeapElevationDeg, cone->angle_deg / 3.0) : kHeapElevationDeg;
+}
 
 Eigen::Vector3d rim_point(const HeapCone& cone, double azimuth) {
   return cone.base_centre +
@@ -153,7 +159,7 @@ ViewPicture heap_view(const ViewCase& c, const FrameData& frame, const nlohmann:
   for (std::size_t b = 0; b < c.bodies.size(); ++b)  // e.g. the tube, if still near the heap
     if (posed_bounds(c.bodies[b].mesh, pose_of(frame, b)).intersects(box))
       scene.meshes.push_back(mesh_draw(c.bodies[b].mesh, pose_of(frame, b)));
-  const double e = radians(kHeapElevationDeg);
+  const double e = radians(heap_elevation_deg(cone));
   view.camera =
       render::fit_camera({0, -std::cos(e), std::sin(e)}, Eigen::Vector3d::UnitZ(), box, aspect);
   if (cone) scene.lines = cone_outline(*cone, view.camera.eye);
