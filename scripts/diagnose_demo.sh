@@ -11,12 +11,13 @@ out="${1:-$root/runs/diagnose_demo}"
 data="$root/tests/diagnose/data"
 export WETMIX_EXE="$build/wetmix"
 export OMP_WAIT_POLICY=PASSIVE
-rm -rf "$out"
 mkdir -p "$out"
+rm -f "$out/ledger.csv" "$out/error_history.png"  # the history of this demo only; runs stay cached
 cp "$data/rolling/case.toml" "$data/rolling/study.toml" "$out/"
 "$build/tests/diagnose/wetmix_generate_measurements" "$data/generator/rolling_truth.toml" \
   simulation.duration duration energy.total 0.02 2026 "$out/measurements.csv" 0.1 0.2 0.3 0.45 0.6
-"$build/wetmix" compare "$out/study.toml"
+"$build/wetmix" compare "$out/study.toml" --output "$out/compare_baseline"
 "$build/wetmix" diagnose "$out/study.toml" --apply
-"$build/wetmix" compare "$out/study.diagnosed.toml"
-echo "outputs: $out/compare/report.md $out/diagnose/diagnosis.md $out/error_history.png"
+"$build/wetmix" compare "$out/study.diagnosed.toml" --output "$out/compare_diagnosed"
+echo "outputs: $out/compare_baseline/report.md $out/diagnose/diagnosis.md" \
+  "$out/compare_diagnosed/report.md $out/error_history.png"

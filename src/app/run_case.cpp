@@ -167,6 +167,10 @@ int run_case(const RunOptions& opt) {
       for (const auto& n : setup.notes) std::fprintf(stderr, "wetmix: %s\n", n.c_str());
     AnalysisRunner analyses(spec);
     const auto dir = opt.output ? *opt.output : std::filesystem::path(spec.output.directory.value);
+    // Before the first frame is written: a signal that comes once the outputs exist must end in
+    // a checkpoint, not in the default action (run_loop checks it before its first step).
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
     RunOutputs out(spec, dir, setup);
     RunState st;
     if (opt.resume) {
@@ -184,8 +188,6 @@ int run_case(const RunOptions& opt) {
       analyses.on_frame(0.0, setup.sim->particles());
       advance_frame_clock(spec, *setup.sim, st);
     }
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     return run_loop(spec, setup, out, st, analyses, opt.quiet);
   } catch (const casefile::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

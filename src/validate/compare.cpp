@@ -8,7 +8,10 @@
 #include <thread>
 
 #include "case/case_spec.hpp"
+#include "models/registry.hpp"
 #include "moisture/regime.hpp"
+#include "validate/candidates.hpp"
+#include "validate/diagnose_runs.hpp"
 #include "validate/ledger.hpp"
 #include "validate/observable.hpp"
 #include "validate/peer.hpp"
@@ -23,17 +26,6 @@ namespace {
 casefile::InputError study_error(const Study& s, const std::string& key, const std::string& msg) {
   const auto line = s.key_lines.find(key);
   return {s.file.string(), line == s.key_lines.end() ? 0 : line->second, key, msg};
-}
-
-double observable_of(const Study& study, const PlannedRun& run) {
-  std::ifstream in(run.dir / "summary.json");
-  const auto summary = nlohmann::json::parse(in, nullptr, false);
-  const auto value = number_at(summary, study.observable);
-  if (!value)
-    throw study_error(
-        study, "study.observable",
-        "no number at '" + study.observable + "' in " + (run.dir / "summary.json").string());
-  return *value;
 }
 
 // Paper §3.1.2 gives regime thresholds for its pebbles and its sand; the name picks the table.
@@ -72,7 +64,7 @@ void attach_regimes(Comparison& c, const Study& study, const casefile::CaseSpec&
 }
 
 Comparison collect(const Study& study, const std::vector<MeasuredPoint>& points,
-                   const std::vector<PlannedRun>& runs) {
+                   const std::vector<std::vector<double>>& values) {
   Comparison c;
   c.tolerance = study.tolerance;
   for (const auto& cond : study.conditions) {
@@ -80,7 +72,7 @@ Comparison collect(const Study& study, const std::vector<MeasuredPoint>& points,
     c.condition_columns.push_back(cond.column);
   }
   for (const auto& p : points) c.points.push_back({p});
-  for (const auto& run : runs) c.points[run.point].replicates.push_back(observable_of(study, run));
+  for (std::size_t p = 0; p < points.size(); ++p) c.points[p].replicates = values[p];
   evaluate(c);
   return c;
 }
@@ -120,11 +112,13 @@ CompareResult compare(const Study& study, int jobs, const std::filesystem::path&
   const casefile::CaseSpec spec = casefile::load_case(study.case_file, study.fixed);
   r.model = describe_model(spec);
   const auto regimes = regime_table_of(study, spec);
-  const auto wetmix = find_wetmix();
-  auto runs = plan_runs(study, points, r.output_dir, hex16(file_hash(wetmix)));
-  r.runs_total = static_cast<int>(runs.size());
-  r.runs_executed = execute_runs(study, runs, wetmix, jobs);
-  r.comparison = collect(study, points, runs);
+  // Conditions the model cannot read (the moisture of a dry model) share one run set.
+  DiagnosisRuns runs(study, points, r.output_dir);
+  const auto model =
+      runs.add({}, study.replicates, case_reads_moisture(spec, models::effect_infos()));
+  r.runs_total = runs.total();
+  r.runs_executed = runs.execute(jobs);
+  r.comparison = collect(study, points, runs.values(model));
   if (regimes) attach_regimes(r.comparison, study, spec, *regimes);
   if (study.peer) attach_peer_values(r.comparison, *study.peer, study.peer_column);
   write_outputs(study, r);

@@ -89,16 +89,19 @@ int DiagnosisRuns::execute(int jobs) {
   return ran;
 }
 
-std::vector<Spread> DiagnosisRuns::spreads(std::size_t e) const {
+std::vector<std::vector<double>> DiagnosisRuns::values(std::size_t e) const {
   const ModelEvaluation& ev = evaluations_[e];
-  std::vector<Spread> group_spread;
-  for (const auto& ids : ev.runs) {
-    std::vector<double> values;
-    for (std::size_t id : ids) values.push_back(observables_.at(id));
-    group_spread.push_back(spread_of(values));
+  std::vector<std::vector<double>> out;
+  for (std::size_t g : ev.group_of_point) {
+    out.emplace_back();
+    for (std::size_t id : ev.runs[g]) out.back().push_back(observables_.at(id));
   }
+  return out;
+}
+
+std::vector<Spread> DiagnosisRuns::spreads(std::size_t e) const {
   std::vector<Spread> out;
-  for (std::size_t g : ev.group_of_point) out.push_back(group_spread[g]);
+  for (const auto& v : values(e)) out.push_back(spread_of(v));
   return out;
 }
 

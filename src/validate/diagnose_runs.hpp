@@ -36,6 +36,8 @@ class DiagnosisRuns {
   int execute(int jobs);
   // The simulated spread at every measured point of evaluation E (after execute).
   std::vector<Spread> spreads(std::size_t e) const;
+  // The observable of every seed at every measured point of evaluation E (after execute).
+  std::vector<std::vector<double>> values(std::size_t e) const;
   const ModelEvaluation& evaluation(std::size_t e) const { return evaluations_[e]; }
 
  private:

@@ -12,6 +12,11 @@
 namespace wetmix::validate {
 namespace {
 
+// A dimensionless parameter's unit "1" is not written after its value.
+std::string unit_text(const std::string& unit) {
+  return unit == "1" ? "" : " " + unit;
+}
+
 using nlohmann::json;
 
 std::string criterion_name(Criterion c) {
@@ -104,8 +109,8 @@ std::string parameters_md(const CandidateResult& r) {
   if (r.estimates.empty()) return "—";
   std::string out;
   for (const auto& e : r.estimates)
-    out += fmt::format("{} = {:.4g} ± {:.2g} {} (95 %: {:.4g}–{:.4g}{})", e.parameter.key, e.value,
-                       e.sd, e.parameter.unit, e.low95, e.high95,
+    out += fmt::format("{} = {:.4g} ± {:.2g}{} (95 %: {:.4g}–{:.4g}{})", e.parameter.key, e.value,
+                       e.sd, unit_text(e.parameter.unit), e.low95, e.high95,
                        e.open_low || e.open_high ? ", at bound" : "");
   return out;
 }

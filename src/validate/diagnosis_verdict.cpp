@@ -12,6 +12,11 @@
 namespace wetmix::validate {
 namespace {
 
+// A dimensionless parameter's unit "1" is not written after its value.
+std::string unit_text(const std::string& unit) {
+  return unit == "1" ? "" : " " + unit;
+}
+
 // Candidates closer than this in AIC/BIC are not told apart: a difference below 2 is "substantial
 // support" for both (Burnham & Anderson, Model Selection and Multimodel Inference, 2002, §2.6).
 constexpr double kIndistinguishable = 2.0;
@@ -128,9 +133,10 @@ std::string separating(const Diagnosis& d, const CandidateResult& a, const Candi
 std::string estimate_text(const CandidateResult& r) {
   std::string out;
   for (const auto& e : r.estimates)
-    out += fmt::format("{} = {:.4g} {} (68 %: [{:.4g}, {:.4g}], 95 %: [{:.4g}, {:.4g}]{})",
-                       e.parameter.key, e.value, e.parameter.unit, e.low68, e.high68, e.low95,
-                       e.high95, e.open_low || e.open_high ? ", reaching the search bound" : "");
+    out += fmt::format("{} = {:.4g}{} (68 %: [{:.4g}, {:.4g}], 95 %: [{:.4g}, {:.4g}]{})",
+                       e.parameter.key, e.value, unit_text(e.parameter.unit), e.low68, e.high68,
+                       e.low95, e.high95,
+                       e.open_low || e.open_high ? ", reaching the search bound" : "");
   return out;
 }
 
