@@ -25,6 +25,8 @@ struct HiddenEffect {
   test::Generator generator;
   std::string winner;  // the candidate id the diagnosis must rank first
   double true_value;   // of its fitted parameter
+  // A rival the data cannot tell from the winner (verdict "indistinguishable"), or "".
+  std::string rival = "";
 };
 
 fs::path data_dir() {
@@ -67,15 +69,24 @@ HiddenEffect sliding() {
            0.01,
            2026},
           "static_friction@wall",
-          0.3};
+          0.3,
+          // Wall cohesion raises the normal force, so it slows the slip as μ (m g + F_c) does: a
+          // time series of one sphere cannot separate the two (a second density would: F_c does
+          // not scale with m g). Diagnose must say so, and still rank the friction first.
+          "linear_cohesion@wall"};
 }
 
 // An effect added after the registry was written (docs/adding-an-effect.md): the case has cohesion
 // from the moisture, the truth also loses it past the capillary-to-slurry threshold.
 HiddenEffect slurry() {
   return {"slurry",
-          {data_dir() / "generator/slurry_truth.toml", "materials.ball.moisture", "moisture",
-           {0.002, 0.004, 0.006, 0.0075, 0.01, 0.015, 0.02, 0.03, 0.04}, "energy.total", 0.01, 2026},
+          {data_dir() / "generator/slurry_truth.toml",
+           "materials.ball.moisture",
+           "moisture",
+           {0.002, 0.004, 0.006, 0.0075, 0.01, 0.015, 0.02, 0.03, 0.04},
+           "energy.total",
+           0.01,
+           2026},
           "slurry_cohesion_loss@particle",
           0.01};
 }
@@ -113,7 +124,13 @@ TEST_P(HiddenEffectTest, DiagnoseNamesTheHiddenEffectAndTheErrorFalls) {
   ASSERT_FALSE(d.ranked.empty());
   const auto& best = d.ranked.front();
   EXPECT_EQ(best.candidate.id, h.winner) << d.verdict.text;
-  EXPECT_EQ(d.verdict.kind, "effect") << d.verdict.text;
+  if (h.rival.empty()) {
+    EXPECT_EQ(d.verdict.kind, "effect") << d.verdict.text;
+  } else {
+    EXPECT_EQ(d.verdict.kind, "indistinguishable") << d.verdict.text;
+    EXPECT_EQ(d.verdict.runner_up, h.rival) << d.verdict.text;
+    EXPECT_FALSE(d.verdict.separating_measurement.empty());
+  }
   ASSERT_EQ(best.estimates.size(), 1u);
   const auto& e = best.estimates.front();
   EXPECT_LE(e.low95, h.true_value) << d.verdict.text;
@@ -133,7 +150,7 @@ TEST_P(HiddenEffectTest, DiagnoseNamesTheHiddenEffectAndTheErrorFalls) {
 
 INSTANTIATE_TEST_SUITE_P(Effects, HiddenEffectTest,
                          ::testing::Values(rolling(), collision(), sliding(), slurry()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 }  // namespace
 }  // namespace wetmix
