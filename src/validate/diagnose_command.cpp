@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "case/input_error.hpp"
-#include "validate/run_plan.hpp"
+#include "validate/command_exit.hpp"
 
 namespace wetmix::validate {
 namespace {
@@ -21,7 +21,7 @@ void check_options(const DiagnoseCommandOptions& o) {
 }  // namespace
 
 int diagnose_command(DiagnoseCommandOptions o) {
-  try {
+  return exit_code_of("diagnose", [&] {
     check_options(o);
     o.diagnose.criterion = o.criterion == "bic" ? Criterion::bic : Criterion::aic;
     o.diagnose.use_probe = !o.full_case;
@@ -38,16 +38,7 @@ int diagnose_command(DiagnoseCommandOptions o) {
         std::fprintf(stderr, "diagnose: nothing applied (verdict: %s)\n", d.verdict.kind.c_str());
     }
     return 0;
-  } catch (const casefile::InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const RunFailure& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "diagnose: %s\n", e.what());
-    return 1;
-  }
+  });
 }
 
 }  // namespace wetmix::validate
