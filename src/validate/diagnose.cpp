@@ -91,6 +91,10 @@ void refine_around(Plan& p, DiagnosisRuns& runs, const std::vector<Candidate>& c
   }
 }
 
+bool all_finite(const std::vector<Spread>& s) {
+  return std::all_of(s.begin(), s.end(), [](const Spread& x) { return std::isfinite(x.mean); });
+}
+
 CandidateResult fit_candidate(const Candidate& c, const DiagnosisRuns& runs,
                               const std::vector<std::pair<double, std::size_t>>& design,
                               const Plan& plan, const Diagnosis& d) {
@@ -98,9 +102,13 @@ CandidateResult fit_candidate(const Candidate& c, const DiagnosisRuns& runs,
   const auto base = runs.spreads(plan.baseline);
   for (const auto& [u, e] : design) {
     DesignResult dr{u, runs.spreads(e)};
+    if (!all_finite(dr.points)) continue;  // a run failed at this value: inadmissible
     borrow_spread(dr.points, base);
     r.design.push_back(std::move(dr));
   }
+  if (r.design.size() < 2)
+    throw RunFailure("diagnose: " + c.id + ": runs failed at all but " +
+                     std::to_string(r.design.size()) + " design points");
   const FitResult f = fit_one_parameter(r.design, d.measured, d.study.tolerance);
   r.estimates.push_back(estimate_of(c.parameters.front(), f));
   r.points = f.points;
@@ -188,6 +196,8 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
     for (std::size_t c : top) fits[c] = fit_and_score(candidates, c, runs, p, d, o);
   }
   d.baseline.candidate.id = "baseline";
+  if (!all_finite(runs.spreads(p.baseline)))
+    throw RunFailure("diagnose: the unchanged case failed to run (see the runs' run.log)");
   d.baseline.points = evaluate_points(d.measured, runs.spreads(p.baseline), study.tolerance);
   score(d.baseline, d.measured.size(), o.criterion);
   d.ranked = fits;

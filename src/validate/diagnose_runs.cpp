@@ -1,6 +1,8 @@
 #include "validate/diagnose_runs.hpp"
 
+#include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -70,12 +72,23 @@ int DiagnosisRuns::uncached() const {
 }
 
 int DiagnosisRuns::execute(int jobs) {
-  const int ran = execute_runs(study_, runs_, wetmix_, jobs);
+  int ran = 0;
+  try {
+    ran = execute_runs(study_, runs_, wetmix_, jobs);
+  } catch (const RunFailure& e) {
+    // A parameter value the model cannot run (a grain thrown out of the domain on a frictionless
+    // floor) makes that design point inadmissible, not the diagnosis impossible.
+    std::fprintf(stderr, "diagnose: %s; those design points are left out\n", e.what());
+  }
   for (auto& run : runs_) run.cached = true;  // a later round reuses them
   observables_.clear();
   for (const auto& run : runs_) {
     std::ifstream in(run.dir / "summary.json");
     const auto summary = nlohmann::json::parse(in, nullptr, false);
+    if (summary.is_discarded() || summary.value("status", "") == "failed") {
+      observables_.push_back(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
     const auto value = number_at(summary, study_.observable);
     if (!value) {
       const auto line = study_.key_lines.find("study.observable");
