@@ -20,8 +20,12 @@ CLI::App* add_diagnose(CLI::App& cli, wetmix::validate::DiagnoseCommandOptions& 
   cmd->add_option("--design-points", o.diagnose.design_points, "values per parameter (default 5)");
   cmd->add_option("--replicates", o.diagnose.replicates, "seeds per design point (default 1)");
   cmd->add_option("--refine-rounds", o.diagnose.refine_rounds, "refinement rounds (default 2)");
-  cmd->add_option("--refine-top", o.diagnose.refine_top, "candidates refined per round (default 3)");
+  cmd->add_option("--refine-top", o.diagnose.refine_top,
+                  "candidates refined per round (default 3)");
   cmd->add_option("--criterion", o.criterion, "aic|bic (default aic)");
+  cmd->add_option("--candidates", o.diagnose.candidates,
+                  "only these candidates: ids, effect or parameter names (default: all)")
+      ->delimiter(',');
   cmd->add_flag("--full-case", o.full_case, "rank with the full case, not the study's probe");
   cmd->add_flag("--apply", o.diagnose.apply, "write case.diagnosed.toml and study.diagnosed.toml");
   return cmd;

@@ -150,6 +150,31 @@ void execute_within_budget(DiagnosisRuns& runs, const Study& study, const Diagno
   d.runs_executed += runs.execute(jobs);
 }
 
+// The candidates --candidates names; an unknown name is bad input.
+std::vector<Candidate> selected(std::vector<Candidate> all, const std::vector<std::string>& names) {
+  if (names.empty()) return all;
+  std::vector<Candidate> out;
+  for (const auto& name : names) {
+    bool found = false;
+    for (const auto& c : all) {
+      const bool match =
+          c.id == name || c.effect == name || (c.control && c.parameters.front().key == name);
+      if (match &&
+          std::none_of(out.begin(), out.end(), [&](const auto& o) { return o.id == c.id; }))
+        out.push_back(c);
+      found = found || match;
+    }
+    if (!found) {
+      std::string known;
+      for (const auto& c : all) known += (known.empty() ? "" : ", ") + c.id;
+      throw casefile::InputError(
+          "command line", 0, "--candidates",
+          "no candidate '" + name + "' for this case (candidates: " + known + ")");
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> labels_of(const Study& s, const std::vector<MeasuredPoint>& pts) {
   Comparison c;
   for (const auto& cond : s.conditions) c.condition_columns.push_back(cond.column);
@@ -176,7 +201,7 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
   run_study.case_file = d.case_used;
   const auto spec = casefile::load_case(d.case_used, study.fixed);
   const auto effects = models::effect_infos();
-  const auto candidates = enumerate_candidates(spec, effects);
+  const auto candidates = selected(enumerate_candidates(spec, effects), o.candidates);
 
   std::filesystem::create_directories(d.output_dir);
   DiagnosisRuns runs(run_study, d.measured, d.output_dir);

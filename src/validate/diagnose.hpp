@@ -28,6 +28,9 @@ struct DiagnoseOptions {
   Criterion criterion = Criterion::aic;
   bool use_probe = true;  // rank with the study's probe_case when it has one
   bool apply = false;     // write case.diagnosed.toml and study.diagnosed.toml
+  // Only these candidates (ids such as "rolling_friction@wall", or effect or parameter names,
+  // which select all their scopes); empty = all.
+  std::vector<std::string> candidates;
 };
 
 struct ParameterEstimate {
