@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages wetmix needs, only those that are missing.
-# Usage: scripts/setup.sh [--with-peer]   (--with-peer adds LIGGGHTS and OpenMPI for bench/)
+# Usage: scripts/setup.sh [--with-peer]   (--with-peer adds LIGGGHTS for bench/; OpenMPI is always there: compare over mpirun)
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
   libeigen3-dev libassimp-dev libembree-dev libosmesa6-dev libpng-dev libhdf5-dev
-  libgtest-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev gnuplot-nox)
-if [[ "${1:-}" == "--with-peer" ]]; then packages+=(liggghts openmpi-bin libopenmpi-dev); fi
+  libgtest-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev gnuplot-nox
+  openmpi-bin libopenmpi-dev)
+if [[ "${1:-}" == "--with-peer" ]]; then packages+=(liggghts); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -26,13 +26,14 @@ add_library(wetmix_validate STATIC
   diagnosis_verdict.cpp
   diagnosis_report.cpp
   diagnosed_case.cpp
-  diagnose_command.cpp)
+  diagnose_command.cpp
+  mpi_world.cpp)
 target_include_directories(wetmix_validate PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wetmix_validate PUBLIC wetmix_case wetmix_models nlohmann_json::nlohmann_json
                       PRIVATE wetmix_analysis wetmix_moisture PkgConfig::TOMLPP fmt::fmt
                               wetmix_warnings)
 
-# Runs spread over MPI ranks instead of local processes (mpi_runs.cpp), when OpenMPI is there.
+# Runs spread over MPI ranks (mpi_world.cpp), when OpenMPI is there.
 # The OpenMPI runtime alone (openmpi-bin, pulled in by liggghts) has the wrapper compiler but no
 # mpi.h, and FindMPI then fails the configure: look for the header first (libopenmpi-dev).
 find_path(WETMIX_MPI_HEADER mpi.h PATHS /usr/lib/x86_64-linux-gnu/openmpi/include
@@ -40,8 +41,8 @@ find_path(WETMIX_MPI_HEADER mpi.h PATHS /usr/lib/x86_64-linux-gnu/openmpi/includ
 if(WETMIX_MPI AND WETMIX_MPI_HEADER)
   find_package(MPI QUIET COMPONENTS CXX)
   if(MPI_CXX_FOUND)
-    target_sources(wetmix_validate PRIVATE mpi_runs.cpp)
     target_link_libraries(wetmix_validate PRIVATE MPI::MPI_CXX)
     target_compile_definitions(wetmix_validate PUBLIC WETMIX_WITH_MPI=1)
+    set_property(GLOBAL PROPERTY WETMIX_VALIDATE_HAS_MPI TRUE)  # tests/validate: the mpirun test
   endif()
 endif()

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <thread>
 
 #include "case/case_spec.hpp"
 #include "models/registry.hpp"
@@ -13,6 +12,7 @@
 #include "validate/candidates.hpp"
 #include "validate/diagnose_runs.hpp"
 #include "validate/ledger.hpp"
+#include "validate/mpi_world.hpp"
 #include "validate/observable.hpp"
 #include "validate/peer.hpp"
 #include "validate/plots.hpp"
@@ -102,7 +102,7 @@ void write_outputs(const Study& study, const CompareResult& r) {
 }  // namespace
 
 CompareResult compare(const Study& study, int jobs, const std::filesystem::path& output_dir) {
-  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (jobs <= 0) jobs = cores_for_this_rank();
   CompareResult r;
   r.output_dir = output_dir.empty() ? study.dir / "compare" : output_dir;
   std::filesystem::create_directories(r.output_dir);
@@ -121,7 +121,7 @@ CompareResult compare(const Study& study, int jobs, const std::filesystem::path&
   r.comparison = collect(study, points, runs.values(model));
   if (regimes) attach_regimes(r.comparison, study, spec, *regimes);
   if (study.peer) attach_peer_values(r.comparison, *study.peer, study.peer_column);
-  write_outputs(study, r);
+  if (writes_outputs()) write_outputs(study, r);
   return r;
 }
 

@@ -4,12 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <thread>
 
 #include "case/input_error.hpp"
 #include "models/registry.hpp"
 #include "validate/comparison.hpp"
 #include "validate/diagnose_runs.hpp"
+#include "validate/mpi_world.hpp"
 
 namespace wetmix::validate {
 namespace {
@@ -206,8 +206,7 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
   std::filesystem::create_directories(d.output_dir);
   DiagnosisRuns runs(run_study, d.measured, d.output_dir);
   Plan p = initial_plan(runs, study, candidates, case_reads_moisture(spec, effects), o);
-  const int jobs =
-      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = o.jobs > 0 ? o.jobs : cores_for_this_rank();
   std::fprintf(stderr, "diagnose: %zu candidates, %d runs (%d cached) on %s\n", candidates.size(),
                runs.total(), runs.total() - runs.uncached(), d.case_used.c_str());
   execute_within_budget(runs, study, o, jobs, d);
@@ -232,6 +231,7 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
   for (auto& r : d.ranked) r.delta = r.score - d.ranked.front().score;
   d.verdict = judge(d);
   d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!writes_outputs()) return d;  // every rank fits the same runs; rank 0 writes
   write_diagnosis(d);
   if (o.apply && (d.verdict.kind == "effect" || d.verdict.kind == "indistinguishable"))
     apply_diagnosis(d, d.ranked.front());

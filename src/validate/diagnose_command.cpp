@@ -4,6 +4,7 @@
 
 #include "case/input_error.hpp"
 #include "validate/command_exit.hpp"
+#include "validate/mpi_world.hpp"
 
 namespace wetmix::validate {
 namespace {
@@ -23,10 +24,12 @@ void check_options(const DiagnoseCommandOptions& o) {
 int diagnose_command(DiagnoseCommandOptions o) {
   return exit_code_of("diagnose", [&] {
     check_options(o);
+    start_mpi_if_launched();
     o.diagnose.criterion = o.criterion == "bic" ? Criterion::bic : Criterion::aic;
     o.diagnose.use_probe = !o.full_case;
     const Study study = load_study(o.study);
     const Diagnosis d = diagnose(study, o.diagnose);
+    if (!writes_outputs()) return 0;
     std::fprintf(stderr, "diagnose: %s\ndiagnose: %d runs (%d executed), %.0f s; %s\n",
                  d.verdict.text.c_str(), d.runs_total, d.runs_executed, d.seconds,
                  (d.output_dir / "diagnosis.md").c_str());

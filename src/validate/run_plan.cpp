@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <thread>
 
+#include "validate/mpi_world.hpp"
 #include "validate/run_cache.hpp"
 #include "validate/subprocess.hpp"
 
@@ -23,9 +23,11 @@ bool finished_summary(const std::filesystem::path& dir) {
   return status == "completed" || status == "settled";
 }
 
+// Under MPI, RUNS are all ranks' runs and JOBS this rank's: each rank holds about 1/size.
 int threads_per_run(std::size_t runs, int jobs) {
-  const int cores = std::max(1u, std::thread::hardware_concurrency());
-  const auto concurrent = static_cast<int>(std::min<std::size_t>(runs, jobs));
+  const int cores = cores_for_this_rank();
+  const auto size = static_cast<std::size_t>(mpi_world().size);
+  const auto concurrent = static_cast<int>(std::min<std::size_t>((runs + size - 1) / size, jobs));
   if (concurrent >= cores) return 1;
   return std::max(1, cores / std::max(concurrent, 1));
 }
@@ -66,6 +68,9 @@ int execute_runs(const Study& study, std::vector<PlannedRun>& runs,
     std::filesystem::remove(runs[r].dir / "summary.json");
     which.push_back(r);
   }
+  // No rank starts a run before every rank has planned and cleared its folders: a run that
+  // finished early would otherwise look cached to a rank still planning.
+  mpi_barrier();
   const int threads = threads_per_run(which.size(), jobs);
   for (std::size_t r : which) {
     Command cmd{{wetmix.string(), "run", study.case_file.string()}, runs[r].dir / "run.log"};
@@ -75,13 +80,20 @@ int execute_runs(const Study& study, std::vector<PlannedRun>& runs,
     commands.push_back(std::move(cmd));
   }
   std::string failures;
-  const auto codes = run_commands(commands, jobs, [&](std::size_t k, int code) {
-    std::fprintf(stderr, "compare: run %zu/%zu done (exit %d): %s\n", k + 1, commands.size(), code,
-                 runs[which[k]].dir.c_str());
-    if (code != 0 || !finished_summary(runs[which[k]].dir))
-      failures += fmt::format("{}{} (exit {}, log {})", failures.empty() ? "" : "; ",
-                              runs[which[k]].dir.string(), code, commands[k].log.string());
+  const auto& world = mpi_world();
+  const auto codes = run_commands_on_ranks(commands, jobs, [&](std::size_t k, int code) {
+    if (world.size > 1)
+      std::fprintf(stderr, "compare: rank %d/%d: run %zu/%zu done (exit %d): %s\n", world.rank,
+                   world.size, k + 1, commands.size(), code, runs[which[k]].dir.c_str());
+    else
+      std::fprintf(stderr, "compare: run %zu/%zu done (exit %d): %s\n", k + 1, commands.size(),
+                   code, runs[which[k]].dir.c_str());
   });
+  // Every rank sees every exit code and (on a shared file system) every summary.
+  for (std::size_t k = 0; k < commands.size(); ++k)
+    if (codes[k] != 0 || !finished_summary(runs[which[k]].dir))
+      failures += fmt::format("{}{} (exit {}, log {})", failures.empty() ? "" : "; ",
+                              runs[which[k]].dir.string(), codes[k], commands[k].log.string());
   if (!failures.empty()) throw RunFailure("compare: runs failed: " + failures);
   return static_cast<int>(codes.size());
 }

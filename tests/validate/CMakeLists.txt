@@ -14,3 +14,17 @@ if(TARGET wetmix)
   target_compile_definitions(validate_compare_tests PRIVATE WETMIX_EXE="$<TARGET_FILE:wetmix>")
   add_dependencies(validate_compare_tests wetmix)
 endif()
+
+# The same compare spread over two MPI ranks (needs the MPI build and mpirun: scripts/setup.sh
+# installs OpenMPI).
+get_property(validate_has_mpi GLOBAL PROPERTY WETMIX_VALIDATE_HAS_MPI)
+find_program(WETMIX_MPIRUN mpirun)
+if(TARGET wetmix AND validate_has_mpi AND WETMIX_MPIRUN)
+  wetmix_test(validate_mpi_compare_tests
+    SOURCES mpi_compare_test.cpp
+    LIBS wetmix_validate
+    LABELS integration validate mpi)
+  target_compile_definitions(validate_mpi_compare_tests PRIVATE WETMIX_EXE="$<TARGET_FILE:wetmix>"
+                                                                WETMIX_MPIRUN="${WETMIX_MPIRUN}")
+  add_dependencies(validate_mpi_compare_tests wetmix)
+endif()
