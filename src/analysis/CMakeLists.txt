@@ -6,6 +6,7 @@ add_library(wetmix_analysis STATIC
   grid_axis.cpp
   option_reader.cpp
   options_json.cpp
+  floor_support.cpp
   heap_surface.cpp
   angle_of_repose.cpp
   angle_of_repose_json.cpp

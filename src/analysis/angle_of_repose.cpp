@@ -40,6 +40,8 @@ void check_ranges(const AngleOfReposeOptions& o) {
   require(o.min_flank_drop_diameters >= 0.0, "min_flank_drop_diameters", "must be ≥ 0");
   require(o.min_flank_drop_height_fraction >= 0.0, "min_flank_drop_height_fraction", "must be ≥ 0");
   require(o.min_r_squared <= 1.0, "min_r_squared", "must be ≤ 1");
+  require(std::isfinite(o.support_gap_diameters), "support_gap_diameters",
+          "must be finite (< 0 keeps every particle)");
 }
 
 // Repose angle from the fitted surface z = z0 − r·tanα (physics.md §7 step 4).
@@ -148,7 +150,8 @@ AngleOfReposeResult angle_of_repose(const ParticleArrays& particles,
   check_arrays(particles, {.radii = true, .materials = !options.materials.empty()},
                "angle_of_repose");
   AngleOfReposeResult result;
-  const detail::SelectedHeap selected = detail::select_heap_particles(particles, options);
+  detail::SelectedHeap selected = detail::select_heap_particles(particles, options);
+  result.particles_unsupported = detail::keep_floor_supported(selected, options);
   result.particles_used = static_cast<int>(selected.positions.size());
   if (selected.positions.empty()) {
     result.reason = "no particles of the selected materials";

@@ -43,6 +43,10 @@ struct AngleOfReposeOptions {
   // out of the fits. 0 keeps every point.
   double hole_depth_diameters = 0.5;
   double base_radius_quantile = 0.99;  // base radius holds this fraction of the particles
+  // When ≥ 0: only particles joined to the floor by chains of touching particles (within this
+  // gap, in mean diameters) form the heap; grains carried up on the lifted tube or stuck to its
+  // wall are left out. < 0 keeps every particle.
+  double support_gap_diameters = -1.0;
   HeapAxis axis = HeapAxis::centroid;
   Eigen::Vector2d axis_xy = Eigen::Vector2d::Zero();  // used when axis == fixed
   int min_points_per_sector = 3;                      // flank points a sector needs for its own fit
@@ -86,6 +90,7 @@ struct AngleOfReposeResult {
   double mean_diameter = 0.0;                   // of the selected particles [m]
   Eigen::Vector2d axis_xy = Eigen::Vector2d::Zero();
   int particles_used = 0;
+  int particles_unsupported = 0;  // left out by support_gap_diameters
   int fitted_sectors = 0;
   int holes = 0;  // surface points dropped as holes
   std::vector<SectorFit> sectors;

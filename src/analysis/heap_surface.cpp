@@ -6,6 +6,7 @@
 #include <numbers>
 #include <utility>
 
+#include "analysis/floor_support.hpp"
 #include "analysis/input_error.hpp"
 #include "analysis/statistics.hpp"
 
@@ -23,6 +24,24 @@ SelectedHeap select_heap_particles(const ParticleArrays& particles,
     heap.radii.push_back(particles.radii[i]);
   }
   return heap;
+}
+
+int keep_floor_supported(SelectedHeap& heap, const AngleOfReposeOptions& options) {
+  if (options.support_gap_diameters < 0.0 || heap.positions.empty()) return 0;
+  double diameter = 0.0;
+  for (double r : heap.radii) diameter += 2.0 * r;
+  diameter /= static_cast<double>(heap.radii.size());
+  const auto keep = floor_connected(heap.positions, heap.radii, options.floor_z,
+                                    options.support_gap_diameters * diameter);
+  SelectedHeap kept;
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    if (!keep[i]) continue;
+    kept.positions.push_back(heap.positions[i]);
+    kept.radii.push_back(heap.radii[i]);
+  }
+  const int dropped = static_cast<int>(heap.positions.size() - kept.positions.size());
+  heap = std::move(kept);
+  return dropped;
 }
 
 Eigen::Vector2d heap_axis(const SelectedHeap& heap, const AngleOfReposeOptions& options) {

@@ -24,6 +24,10 @@ struct SelectedHeap {
 SelectedHeap select_heap_particles(const ParticleArrays& particles,
                                    const AngleOfReposeOptions& options);
 
+// Drops the particles not joined to the floor (options.support_gap_diameters ≥ 0, in mean
+// diameters of the selection); returns how many were dropped.
+int keep_floor_supported(SelectedHeap& heap, const AngleOfReposeOptions& options);
+
 Eigen::Vector2d heap_axis(const SelectedHeap& heap, const AngleOfReposeOptions& options);
 
 std::vector<HeapParticle> to_cylindrical(const SelectedHeap& heap, const Eigen::Vector2d& axis,

@@ -51,6 +51,7 @@ AngleOfReposeOptions angle_of_repose_options(const nlohmann::json& options,
   o.min_particles_per_bin = in.integer("min_particles_per_bin", o.min_particles_per_bin);
   o.hole_depth_diameters = in.number("hole_depth_diameters", o.hole_depth_diameters);
   o.base_radius_quantile = in.number("base_radius_quantile", o.base_radius_quantile);
+  o.support_gap_diameters = in.number("support_gap_diameters", o.support_gap_diameters);
   read_heap_axis(in, o);
   o.min_points_per_sector = in.integer("min_points_per_sector", o.min_points_per_sector);
   o.min_fitted_sector_fraction =

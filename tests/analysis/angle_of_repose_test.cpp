@@ -240,5 +240,29 @@ TEST(AngleOfRepose, NoParticlesOfMaterialIsNotUsable) {
   EXPECT_FALSE(result.reason.empty());
 }
 
+// Grains carried up on the lifted tube: a ring of 24 at the bore (r = 50 mm), 0.2 m above the
+// floor and touching each other, is not joined to the heap. Counted, they pass for surface
+// points; with support_gap_diameters they are left out and the cone's angle comes back.
+TEST(AngleOfRepose, GrainsRidingOnTheLiftedTubeAreLeftOut) {
+  SphereSet cone = sand_cone(30.0, true);
+  const std::size_t heap_size = cone.positions.size();
+  const int riders = 24;
+  for (int k = 0; k < riders; ++k) {
+    const double phi = 2.0 * std::numbers::pi * k / riders;
+    cone.add({0.05 * std::cos(phi), 0.05 * std::sin(phi), 0.2}, kSandRadius);
+  }
+  const AngleOfReposeResult all = angle_of_repose(cone.arrays());
+  EXPECT_GT(std::abs(all.angle_deg - 30.0), 1.0) << "the riders must disturb the plain fit";
+  AngleOfReposeOptions options;
+  options.support_gap_diameters = 0.5;
+  const AngleOfReposeResult supported = angle_of_repose(cone.arrays(), options);
+  EXPECT_EQ(supported.particles_unsupported, riders);
+  EXPECT_EQ(supported.particles_used, static_cast<int>(heap_size));
+  expect_angle(supported, 30.0);
+  // Every grain of the cone itself is joined to the floor (a loose packing, gaps < d/2).
+  options.support_gap_diameters = 0.5;
+  EXPECT_EQ(angle_of_repose(sand_cone(30.0, true).arrays(), options).particles_unsupported, 0);
+}
+
 }  // namespace
 }  // namespace wetmix::analysis
