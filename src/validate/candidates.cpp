@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "case/input_error.hpp"
 #include "validate/run_plan.hpp"
 
 namespace wetmix::validate {
@@ -196,6 +197,31 @@ std::vector<Candidate> enumerate_candidates(const CaseSpec& spec,
         if (pairs.empty()) continue;
         out.push_back(make_candidate(spec, e, form, scope, pairs, moisture_base));
       }
+    }
+  }
+  return out;
+}
+
+std::vector<Candidate> select_candidates(std::vector<Candidate> all,
+                                         const std::vector<std::string>& names) {
+  if (names.empty()) return all;
+  std::vector<Candidate> out;
+  for (const auto& name : names) {
+    bool found = false;
+    for (const auto& c : all) {
+      const bool match =
+          c.id == name || c.effect == name || (c.control && c.parameters.front().key == name);
+      if (match &&
+          std::none_of(out.begin(), out.end(), [&](const auto& o) { return o.id == c.id; }))
+        out.push_back(c);
+      found = found || match;
+    }
+    if (!found) {
+      std::string known;
+      for (const auto& c : all) known += (known.empty() ? "" : ", ") + c.id;
+      throw casefile::InputError(
+          "command line", 0, "--candidates",
+          "no candidate '" + name + "' for this case (candidates: " + known + ")");
     }
   }
   return out;

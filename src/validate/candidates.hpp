@@ -55,4 +55,10 @@ std::vector<Candidate> enumerate_candidates(const casefile::CaseSpec& spec,
 bool case_reads_moisture(const casefile::CaseSpec& spec,
                          const std::vector<models::EffectInfo>& effects);
 
+// The candidates `--candidates` names, in the order named: by id, by effect (every scope and
+// form of it) or by a control's parameter key. An unknown name throws casefile::InputError
+// (key --candidates) listing the candidates there are; no names keeps them all.
+std::vector<Candidate> select_candidates(std::vector<Candidate> all,
+                                         const std::vector<std::string>& names);
+
 }  // namespace wetmix::validate

@@ -1,5 +1,7 @@
 #include "validate/diagnose.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -106,9 +108,13 @@ CandidateResult fit_candidate(const Candidate& c, const DiagnosisRuns& runs,
     borrow_spread(dr.points, base);
     r.design.push_back(std::move(dr));
   }
-  if (r.design.size() < 2)
-    throw RunFailure("diagnose: " + c.id + ": runs failed at all but " +
-                     std::to_string(r.design.size()) + " design points");
+  if (r.design.size() < 2) {
+    // The model cannot run over this candidate's range (say a pebble thrown out of the domain
+    // at every value): the candidate says nothing about the misfit, the others still do.
+    r.left_out = fmt::format("runs failed at {} of its {} design values",
+                             design.size() - r.design.size(), design.size());
+    return r;
+  }
   const FitResult f = fit_one_parameter(r.design, d.measured, d.study.tolerance);
   r.estimates.push_back(estimate_of(c.parameters.front(), f));
   r.points = f.points;
@@ -125,8 +131,9 @@ double u_of(const CandidateResult& r) {
 }
 
 std::vector<std::size_t> best_candidates(const std::vector<CandidateResult>& fits, std::size_t k) {
-  std::vector<std::size_t> order(fits.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < fits.size(); ++i)
+    if (fits[i].left_out.empty()) order.push_back(i);
   std::stable_sort(order.begin(), order.end(),
                    [&](auto a, auto b) { return fits[a].score < fits[b].score; });
   order.resize(std::min(k, order.size()));
@@ -137,6 +144,7 @@ CandidateResult fit_and_score(const std::vector<Candidate>& cands, std::size_t c
                               const DiagnosisRuns& runs, const Plan& p, const Diagnosis& d,
                               const DiagnoseOptions& o) {
   CandidateResult r = fit_candidate(cands[c], runs, p.design[c], p, d);
+  if (!r.left_out.empty()) return r;
   score(r, d.measured.size(), o.criterion);
   return r;
 }
@@ -148,31 +156,6 @@ void execute_within_budget(DiagnosisRuns& runs, const Study& study, const Diagno
     throw budget_error(study, d.runs_executed + pending, o.budget);
   d.runs_total = runs.total();
   d.runs_executed += runs.execute(jobs);
-}
-
-// The candidates --candidates names; an unknown name is bad input.
-std::vector<Candidate> selected(std::vector<Candidate> all, const std::vector<std::string>& names) {
-  if (names.empty()) return all;
-  std::vector<Candidate> out;
-  for (const auto& name : names) {
-    bool found = false;
-    for (const auto& c : all) {
-      const bool match =
-          c.id == name || c.effect == name || (c.control && c.parameters.front().key == name);
-      if (match &&
-          std::none_of(out.begin(), out.end(), [&](const auto& o) { return o.id == c.id; }))
-        out.push_back(c);
-      found = found || match;
-    }
-    if (!found) {
-      std::string known;
-      for (const auto& c : all) known += (known.empty() ? "" : ", ") + c.id;
-      throw casefile::InputError(
-          "command line", 0, "--candidates",
-          "no candidate '" + name + "' for this case (candidates: " + known + ")");
-    }
-  }
-  return out;
 }
 
 std::vector<std::string> labels_of(const Study& s, const std::vector<MeasuredPoint>& pts) {
@@ -201,7 +184,7 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
   run_study.case_file = d.case_used;
   const auto spec = casefile::load_case(d.case_used, study.fixed);
   const auto effects = models::effect_infos();
-  const auto candidates = selected(enumerate_candidates(spec, effects), o.candidates);
+  const auto candidates = select_candidates(enumerate_candidates(spec, effects), o.candidates);
 
   std::filesystem::create_directories(d.output_dir);
   DiagnosisRuns runs(run_study, d.measured, d.output_dir);
@@ -224,7 +207,7 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
     throw RunFailure("diagnose: the unchanged case failed to run (see the runs' run.log)");
   d.baseline.points = evaluate_points(d.measured, runs.spreads(p.baseline), study.tolerance);
   score(d.baseline, d.measured.size(), o.criterion);
-  d.ranked = fits;
+  for (auto& f : fits) (f.left_out.empty() ? d.ranked : d.left_out).push_back(std::move(f));
   d.ranked.push_back(d.baseline);
   std::stable_sort(d.ranked.begin(), d.ranked.end(),
                    [](const auto& a, const auto& b) { return a.score < b.score; });

@@ -49,6 +49,7 @@ struct CandidateResult {
   double delta = 0.0;                                                    // score − best score
   int failing = 0;
   std::vector<DesignResult> design;  // the simulated response at each design point, by u
+  std::string left_out;  // why it could not be fitted (runs failed at all but one value), or ""
 };
 
 struct Verdict {
@@ -68,7 +69,8 @@ struct Diagnosis {
   std::vector<MeasuredPoint> measured;
   std::vector<std::string> condition_labels;  // per point, "moisture=0.01"
   CandidateResult baseline;
-  std::vector<CandidateResult> ranked;  // best first, baseline included
+  std::vector<CandidateResult> ranked;    // best first, baseline included
+  std::vector<CandidateResult> left_out;  // candidates with fewer than two runnable values
   Verdict verdict;
   int runs_total = 0, runs_executed = 0;
   double seconds = 0.0;

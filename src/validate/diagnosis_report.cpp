@@ -83,6 +83,12 @@ json candidate_json(const Diagnosis& d, const CandidateResult& r) {
            }())}};
 }
 
+json left_out_json(const Diagnosis& d) {
+  json out = json::array();
+  for (const auto& r : d.left_out) out.push_back({{"id", r.candidate.id}, {"why", r.left_out}});
+  return out;
+}
+
 json diagnosis_json(const Diagnosis& d) {
   json ranked = json::array();
   for (const auto& r : d.ranked) ranked.push_back(candidate_json(d, r));
@@ -96,6 +102,7 @@ json diagnosis_json(const Diagnosis& d) {
           {"runs", {{"total", d.runs_total}, {"executed", d.runs_executed}}},
           {"seconds", d.seconds},
           {"ranking", ranked},
+          {"left_out", left_out_json(d)},
           {"verdict",
            {{"kind", v.kind},
             {"winner", v.winner},
@@ -141,6 +148,9 @@ std::string diagnosis_md(const Diagnosis& d) {
         r.candidate.id == "baseline" ? "baseline (case unchanged)" : r.candidate.description(),
         parameters_md(r), r.chi2, r.score, r.delta, r.failing, r.points.size());
   }
+  if (!d.left_out.empty()) md += "\n**Left out** (the model could not run over their range):\n";
+  for (const auto& r : d.left_out)
+    md += fmt::format("- {}: {}\n", r.candidate.description(), r.left_out);
   md += "\n## Residuals of the three best and the baseline\n\n| condition | measured |";
   std::vector<const CandidateResult*> shown;
   for (const auto& r : d.ranked)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "case/input_error.hpp"
 #include "models/registry.hpp"
 
 namespace wetmix::validate {
@@ -96,6 +97,32 @@ TEST(Candidates, LogScaleParametersSpanTheirRangeGeometrically) {
   EXPECT_DOUBLE_EQ(p.at(0.5), 1e5);
   p.log_scale = false, p.low = 0.0, p.high = 0.4;
   EXPECT_DOUBLE_EQ(p.at(0.25), 0.1);
+}
+
+// --candidates: by id, by effect (all its scopes and forms), by a control's parameter; in the
+// order named, without repeats; an unknown name is bad input naming what there is.
+TEST(Candidates, SelectionByIdEffectOrParameterKeepsTheOrderNamed) {
+  const auto all = enumerate_candidates(rolling_case(), models::effect_infos());
+  EXPECT_EQ(select_candidates(all, {}).size(), all.size());
+  const auto by_id = select_candidates(all, {"rolling_friction@wall", "rolling_friction@wall"});
+  ASSERT_EQ(by_id.size(), 1u);
+  EXPECT_EQ(by_id[0].id, "rolling_friction@wall");
+  const auto by_effect = select_candidates(all, {"static_friction", "rolling_friction"});
+  ASSERT_GE(by_effect.size(), 3u);  // the friction controls, then both rolling scopes
+  EXPECT_TRUE(by_effect.front().control);
+  EXPECT_EQ(by_effect.front().parameters.front().key, "static_friction");
+  EXPECT_EQ(std::count_if(by_effect.begin(), by_effect.end(),
+                          [](const auto& c) { return c.effect == "rolling_friction"; }),
+            2);
+  try {
+    select_candidates(all, {"magnetism"});
+    FAIL() << "an unknown candidate must be rejected";
+  } catch (const casefile::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--candidates"), std::string::npos) << what;
+    EXPECT_NE(what.find("magnetism"), std::string::npos) << what;
+    EXPECT_NE(what.find("rolling_friction@wall"), std::string::npos) << what;
+  }
 }
 
 }  // namespace
