@@ -85,6 +85,74 @@ CaseSpec build_spec(toml::table root, const std::filesystem::path& file,
                    fmt::format("invalid TOML: {}", e.description()));
 }
 
+toml::table parse_toml_file(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file))
+    throw InputError(file.string(), 0, "", "case file not found");
+  try {
+    return toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    rethrow_parse_error(e, file);
+  }
+}
+
+int line_of(const toml::node& node) {
+  return static_cast<int>(node.source().begin.line);
+}
+
+// Every leaf of [set] as a dotted path; a plain table is walked, an inline table or an array
+// is one value.
+void collect_set_entries(toml::table& table, const std::string& prefix,
+                         std::vector<std::pair<std::string, toml::node*>>& out) {
+  for (auto&& [key, node] : table) {
+    const std::string path =
+        prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    if (auto* sub = node.as_table(); sub && !sub->is_inline())
+      collect_set_entries(*sub, path, out);
+    else
+      out.emplace_back(path, &node);
+  }
+}
+
+// `extends = "case.toml"`: the base case's tree with this file's [set] values moved in (their
+// messages name this file and line) and its name and description (docs/case-format.md).
+toml::table resolve_extends(toml::table root, const std::filesystem::path& file, int depth) {
+  const toml::node* extends = root.get("extends");
+  if (extends == nullptr) return root;
+  const std::string name = file.string();
+  if (!extends->is_string())
+    throw InputError(name, line_of(*extends), "extends", "expected the base case file's path");
+  if (depth >= 4)
+    throw InputError(name, line_of(*extends), "extends", "chain of more than 4 cases (a loop?)");
+  for (auto&& [key, node] : root)
+    if (key != "extends" && key != "set" && key != "name" && key != "description")
+      throw InputError(name, line_of(node), std::string(key.str()),
+                       "a case that extends another changes it under [set] only");
+  const std::filesystem::path base_file = file.parent_path() / *extends->value<std::string>();
+  if (!std::filesystem::is_regular_file(base_file))
+    throw InputError(name, line_of(*extends), "extends",
+                     "base case not found: " + base_file.string());
+  toml::table base = resolve_extends(parse_toml_file(base_file), base_file, depth + 1);
+  base.erase("name");  // the default name is this file's, not the base's
+  base.erase("description");
+  for (const char* key : {"name", "description"})
+    if (toml::node* node = root.get(key)) base.insert_or_assign(key, std::move(*node));
+  if (toml::node* set = root.get("set")) {
+    if (!set->is_table())
+      throw InputError(name, line_of(*set), "set", "expected a table of PATH = VALUE");
+    std::vector<std::pair<std::string, toml::node*>> entries;
+    collect_set_entries(*set->as_table(), "", entries);
+    for (auto& [path, node] : entries) {
+      const int line = line_of(*node);
+      try {
+        apply_override_node(base, path, std::move(*node), name);
+      } catch (const InputError& e) {
+        throw InputError(name, line, "set." + path, e.message());
+      }
+    }
+  }
+  return base;
+}
+
 }  // namespace
 
 int CaseSpec::material_index(std::string_view material_name) const noexcept {
@@ -125,20 +193,11 @@ CaseSpec parse_case(std::string_view toml_text, const std::filesystem::path& fil
   } catch (const toml::parse_error& e) {
     rethrow_parse_error(e, file);
   }
-  return build_spec(std::move(root), file, overrides);
+  return build_spec(resolve_extends(std::move(root), file, 0), file, overrides);
 }
 
 CaseSpec load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  if (!std::filesystem::is_regular_file(file)) {
-    throw InputError(file.string(), 0, "", "case file not found");
-  }
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    rethrow_parse_error(e, file);
-  }
-  return build_spec(std::move(root), file, overrides);
+  return build_spec(resolve_extends(parse_toml_file(file), file, 0), file, overrides);
 }
 
 }  // namespace wetmix::casefile

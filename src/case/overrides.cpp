@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <functional>
 
 #include "case/input_error.hpp"
 #include "case/table_reader.hpp"
@@ -150,7 +151,11 @@ std::size_t find_entry(toml::array& array, const Override& o, std::size_t i,
                          entry_names(array, by_pair, o.segments[i - 1])));
 }
 
-void apply_one(toml::table& root, const Override& o, const std::string& file) {
+// The document {segments[i]: VALUE} (VALUE nested in tables for the segments after i).
+using ValueDocument = std::function<toml::table(std::size_t)>;
+
+void apply_one(toml::table& root, const Override& o, const std::string& file,
+               const ValueDocument& value_document) {
   const OverrideError error(file, o);
   toml::node* current = &root;
   for (std::size_t i = 0; i < o.segments.size(); ++i) {
@@ -159,7 +164,7 @@ void apply_one(toml::table& root, const Override& o, const std::string& file) {
     if (auto* table = current->as_table()) {
       toml::node* child = table->get(segment);
       if (child == nullptr || last) {
-        toml::table doc = parse_value_document(o, i, error);
+        toml::table doc = value_document(i);
         table->insert_or_assign(segment, std::move(*doc.get(segment)));
         return;
       }
@@ -167,7 +172,7 @@ void apply_one(toml::table& root, const Override& o, const std::string& file) {
     } else if (auto* array = current->as_array()) {
       const std::size_t index = find_entry(*array, o, i, error);
       if (last) {
-        toml::table doc = parse_value_document(o, i, error);
+        toml::table doc = value_document(i);
         array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(index),
                        std::move(*doc.get(segment)));
         return;
@@ -185,8 +190,25 @@ void apply_one(toml::table& root, const Override& o, const std::string& file) {
 
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
                      const std::string& file) {
-  for (const std::string& argument : overrides)
-    apply_one(root, split_override(argument, file), file);
+  for (const std::string& argument : overrides) {
+    const Override o = split_override(argument, file);
+    const OverrideError error(file, o);
+    apply_one(root, o, file, [&](std::size_t i) { return parse_value_document(o, i, error); });
+  }
+}
+
+void apply_override_node(toml::table& root, const std::string& path, toml::node&& value,
+                         const std::string& file) {
+  const Override o = split_override(path + "=", file);
+  apply_one(root, o, file, [&](std::size_t i) {
+    toml::table doc;
+    toml::table* inner = &doc;
+    for (std::size_t k = i; k + 1 < o.segments.size(); ++k)
+      inner = inner->insert_or_assign(o.segments[k], toml::table{}).first->second.as_table();
+    // Moved, not copied: a toml++ copy drops the source region the messages need.
+    inner->insert_or_assign(o.segments.back(), std::move(value));
+    return doc;
+  });
 }
 
 }  // namespace wetmix::casefile

@@ -15,4 +15,9 @@ namespace wetmix::casefile {
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
                      const std::string& file);
 
+// Moves VALUE (a node of another document, with its source region for messages) to PATH,
+// resolved as for apply_overrides. Throws InputError naming FILE and PATH.
+void apply_override_node(toml::table& root, const std::string& path, toml::node&& value,
+                         const std::string& file);
+
 }  // namespace wetmix::casefile

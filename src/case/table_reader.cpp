@@ -61,7 +61,11 @@ Location TableReader::locate(const toml::node* node) const {
     if (source.path && source.path->starts_with(kOverrideTag)) {
       return {0, source.path->substr(kOverrideTag.size())};
     }
-    if (source.begin.line > 0) return {static_cast<int>(source.begin.line), {}};
+    if (source.begin.line > 0) {
+      // A node of the base case an `extends` case builds on names that file.
+      std::string file = source.path && *source.path != context_->file ? *source.path : "";
+      return {static_cast<int>(source.begin.line), {}, std::move(file)};
+    }
   }
   return where_;
 }
@@ -78,7 +82,8 @@ void TableReader::fail(std::string_view key, const std::string& message) const {
 void TableReader::fail_at(const toml::node* node, const std::string& key_path,
                           const std::string& message) const {
   const Location at = locate(node);
-  throw InputError(context_->file, at.line, key_path, message, at.override_path);
+  throw InputError(at.file.empty() ? context_->file : at.file, at.line, key_path, message,
+                   at.override_path);
 }
 
 const toml::node& TableReader::require(std::string_view key) {

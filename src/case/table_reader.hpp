@@ -29,6 +29,7 @@ struct ReadContext {
 struct Location {
   int line = 0;
   std::string override_path;
+  std::string file;  // the file the node came from when not the case's (a base it extends)
 };
 
 class TableReader {

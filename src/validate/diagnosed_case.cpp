@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "case/case_spec.hpp"
-#include "case/overrides.hpp"
 #include "validate/atomic_file.hpp"
 #include "validate/diagnose.hpp"
 
@@ -25,21 +24,45 @@ std::vector<std::string> winner_overrides(const CandidateResult& w) {
   return w.candidate.overrides(values);
 }
 
+std::string toml_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// `"PATH" = VALUE` for the [set] table of an extending case; VALUE as --set reads it (TOML, or
+// a bare word as a string).
+std::string set_line(const std::string& override_text) {
+  const auto equals = override_text.find('=');
+  const std::string path = override_text.substr(0, equals);
+  std::string value = override_text.substr(equals + 1);
+  try {
+    (void)toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    value = toml_string(value);
+  }
+  return toml_string(path) + " = " + value + "\n";
+}
+
 }  // namespace
 
+// The diagnosed case extends the study's case (docs/case-format.md, "extends"): what the
+// diagnosis changed stands in its [set] table, and later edits of the case carry over.
 std::filesystem::path apply_diagnosis(const Diagnosis& d, const CandidateResult& winner) {
   const auto& case_file = d.study.case_file;
-  toml::table root = toml::parse_file(case_file.string());
   const auto overrides = winner_overrides(winner);
-  casefile::apply_overrides(root, overrides, case_file.string());
-  std::string header = fmt::format(
-      "# Written by `wetmix diagnose {}` --apply: {} ({}).\n# Overrides applied to {}:\n",
+  std::string text = fmt::format(
+      "# Written by `wetmix diagnose {}` --apply: {} ({}), at the fitted values.\n"
+      "extends = {}\n\n[set]\n",
       d.study.file.filename().string(), winner.candidate.description(), winner.candidate.id,
-      case_file.filename().string());
-  for (const auto& o : overrides) header += "#   " + o + "\n";
+      toml_string(case_file.filename().string()));
+  for (const auto& o : overrides) text += set_line(o);
   const auto diagnosed_case =
       case_file.parent_path() / (case_file.stem().string() + ".diagnosed.toml");
-  write_file_atomic(diagnosed_case, header + toml_text(root) + "\n");
+  write_file_atomic(diagnosed_case, text);
   casefile::load_case(diagnosed_case);  // it must read back as a valid case
 
   toml::table study = toml::parse_file(d.study.file.string());

@@ -55,6 +55,8 @@ std::string cache_key(const RunInputs& inputs) {
   std::uint64_t hash = file_hash(inputs.case_file);
   // The spec after the overrides names the mesh and particle files this run reads.
   const casefile::CaseSpec spec = casefile::load_case(inputs.case_file, inputs.overrides);
+  // The resolved text: a case that extends another changes with its base.
+  hash = fnv1a64(spec.case_text, hash);
   for (const auto& body : spec.bodies) hash = fnv1a64(hex16(file_hash(body.mesh.value)), hash);
   std::set<std::filesystem::path> particle_files;  // many particles share one CSV
   for (const auto& particle : spec.particles)

@@ -20,9 +20,10 @@ std::string hex16(std::uint64_t value);
 // (/proc/self/exe), else `wetmix` on PATH. Throws casefile::InputError when none exists.
 std::filesystem::path find_wetmix();
 
-// The inputs of one run. The key hashes the case file text, the contents of the mesh and
-// particle files it uses (after the overrides), the overrides in order and the executable's
-// content hash, so any change to one of them gives a new key.
+// The inputs of one run. The key hashes the case file text and the resolved case (a base it
+// extends included), the contents of the mesh and particle files it uses (after the
+// overrides), the overrides in order and the executable's content hash, so any change to one
+// of them gives a new key.
 struct RunInputs {
   std::filesystem::path case_file;
   std::vector<std::string> overrides;  // PATH=VALUE, in the order they are applied
