@@ -75,6 +75,10 @@ std::vector<CaseMesh> case_meshes() {
   std::vector<CaseMesh> out;
   out.push_back({"repose_pebble/tube.stl", tube});
   out.push_back({"repose_sand/tube.stl", tube});
+  out.push_back(
+      {"repose_sand/tube_probe.stl",
+       annular_tube(kReposeProbeTubeInnerRadius, kReposeProbeTubeInnerRadius + kReposeTubeWall,
+                    kReposeProbeTubeHeight, kReposeProbeTubeFacets)});
   out.push_back({"mixer/drum.stl", drum(mixer_drum_shape())});
   out.push_back({"mixer/door.stl", door_patch(mixer_drum_shape())});
   out.push_back({"mixer/shaft.stl", paddle_shaft(mixer_shaft_shape())});

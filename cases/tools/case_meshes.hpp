@@ -18,6 +18,11 @@ inline constexpr double kReposeTubeHeight = 0.150;           // paper: height 15
 inline constexpr double kReposeTubeWall = 0.003;
 // 96 sides: the inner polygon's facet midpoints lie R(1 - cos(π/96)) = 28 µm inside the circle.
 inline constexpr int kReposeTubeFacets = 96;
+// The sand probe's tube (cases/repose_sand/probe.toml): half the paper's, so H/R stays 2.9 and an
+// eighth of the grains fill it; 48 sides keep the facet width (3.4 mm) of the full tube.
+inline constexpr double kReposeProbeTubeInnerRadius = kReposeTubeInnerRadius / 2;
+inline constexpr double kReposeProbeTubeHeight = kReposeTubeHeight / 2;
+inline constexpr int kReposeProbeTubeFacets = kReposeTubeFacets / 2;
 
 // --- Mixer (the paper gives no dimensions; cases/mixer/README.md explains the choice): a
 // horizontal single-shaft paddle drum, 250 mm × 300 mm, 14.7 L, that 2144 pebbles and 19 862
