@@ -8,12 +8,15 @@
 //
 // wetmix_bench_case CASE --until T --state FILE [--set PATH=VALUE]... [--time-set PATH=VALUE]...
 //                   [--label NAME] [--steps 1000] [--warmup 200] [--threads 1,2]
-//                   [--export-meshes DIR] [--no-triangle-cache]
+//                   [--export-meshes DIR] [--no-triangle-cache] [--dump-positions PREFIX]
 // --set applies to the preparation and the timing, --time-set to the timing only
 // (so runs with other contact models start from one state).
 // --export-meshes writes every body at its pose at the state's time as ASCII
 // STL (DIR/<body>.stl), for the LIGGGHTS input of bench/peer. --no-triangle-cache
 // makes the mesh walls ask Embree for every particle every step (the former cost).
+// --dump-positions writes the final positions in id order to PREFIX.<threads>
+// ("x y z" per line, 17 digits), so two builds can be compared number by number
+// (scripts/compare_positions.py) where the checksum only says equal or not.
 #include <omp.h>
 
 #include <chrono>
@@ -23,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -46,6 +50,7 @@ struct Options {
   int steps = 1000, warmup = 200;
   std::vector<int> threads{1, 2};
   bool triangle_cache = true;
+  std::string dump_positions;  // prefix; empty: none
 };
 
 [[noreturn]] void usage(const std::string& what) {
@@ -53,7 +58,7 @@ struct Options {
                "wetmix_bench_case: %s\nusage: wetmix_bench_case CASE --until T --state FILE "
                "[--set PATH=VALUE]... [--time-set PATH=VALUE]... [--label NAME] [--steps N] "
                "[--warmup N] [--threads 1,2] "
-               "[--export-meshes DIR] [--no-triangle-cache]\n",
+               "[--export-meshes DIR] [--no-triangle-cache] [--dump-positions PREFIX]\n",
                what.c_str());
   std::exit(2);
 }
@@ -99,6 +104,8 @@ Options parse(int argc, char** argv) {
       o.export_meshes = value();
     else if (a == "--no-triangle-cache")
       o.triangle_cache = false;
+    else if (a == "--dump-positions")
+      o.dump_positions = value();
     else if (a.rfind("--", 0) == 0)
       usage("unknown option " + a);
     else if (o.case_file.empty())
@@ -122,6 +129,19 @@ std::uint64_t position_checksum(const core::Simulation& sim) {
     for (std::size_t k = 0; k < 3 * sizeof(double); ++k) h = (h ^ bytes[k]) * 1099511628211ull;
   }
   return h;
+}
+
+// The positions in id order, one "x y z" line each, with every digit a double holds.
+void dump_positions(const core::Simulation& sim, const std::string& file) {
+  const auto& p = sim.particles();
+  std::vector<std::size_t> by_id(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
+  std::FILE* out = std::fopen(file.c_str(), "w");
+  if (!out) throw std::runtime_error("cannot write " + file);
+  for (std::size_t i : by_id)
+    std::fprintf(out, "%.17g %.17g %.17g\n", p.position[i].x(), p.position[i].y(),
+                 p.position[i].z());
+  std::fclose(out);
 }
 
 // CPU time of the process (all threads): on a shared machine it shows how much
@@ -204,6 +224,8 @@ void time_steps(const Options& o, const casefile::CaseSpec& spec, const bench::B
       static_cast<unsigned long long>(sim.rebuild_count() - rebuilds), load, wall.count(), cpu,
       n * o.steps / wall.count(), static_cast<unsigned long long>(position_checksum(sim)));
   std::fflush(stdout);
+  if (!o.dump_positions.empty())
+    dump_positions(sim, o.dump_positions + "." + std::to_string(threads));
 }
 
 }  // namespace

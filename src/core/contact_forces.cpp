@@ -71,6 +71,8 @@ void Simulation::partition_pairs() {
 
 void Simulation::forces_and_kick(double h) {
   if (!partition_.valid) partition_pairs();
+  if (!spheres_valid_) refresh_spheres();
+  expire_far_walls();
   const int parts = config_.threads;
   for (auto& b : buffers_) std::fill(b.walls.begin(), b.walls.end(), WallLoad{});
   slots_next_.resize(slots_.size());
@@ -106,12 +108,28 @@ void Simulation::forces_and_kick(double h) {
       wall_loads_[w].force += b.walls[w].force;
       wall_loads_[w].torque += b.walls[w].torque;
     }
+  forces_cleared_ = false;
   if (bad) check_state();
+}
+
+void Simulation::expire_far_walls() {
+  const std::size_t n = store_.size();
+  if (far_walls_.size() != n) far_walls_.assign(n, 0);  // grows with the particles only
+  wall_epochs_.resize(walls_.size(), ~std::uint64_t{0});
+  std::uint32_t expired = 0;
+  for (std::size_t w = 0; w < walls_.size() && w < 32; ++w) {
+    const std::uint64_t e = walls_[w]->epoch();
+    if (e != wall_epochs_[w]) expired |= 1u << w;
+    wall_epochs_[w] = e;
+  }
+  if (expired == 0) return;
+  for (auto& bits : far_walls_) bits &= ~expired;
 }
 
 void Simulation::clear_own_forces(int part) {
   auto& s = store_;
-  for (std::uint32_t i = partition_.first_index[part]; i < partition_.first_index[part + 1]; ++i) {
+  for (std::uint32_t i = partition_.first_index[part];
+       i < partition_.first_index[part + 1] && !forces_cleared_; ++i) {
     s.force[i].setZero();
     s.torque[i].setZero();
     s.rolling_torque[i].setZero();
@@ -146,14 +164,22 @@ void Simulation::pair_forces(int part) {
       b.resistance[k] += m;
     }
   };
+  // Without gap effects a pair interacts only when touching: the distance test
+  // needs no material lookup.
+  const bool gaps = pairs_.max_range() > 0.0;
   for (std::size_t p = partition_.first_pair[part]; p < partition_.first_pair[part + 1]; ++p) {
     const auto [ia, ib] = list_.pairs[p];
-    const Vec3 d = s.position[ia] - s.position[ib];
-    const double ra = s.radius[ia], rb = s.radius[ib];
+    const Eigen::Vector4d& sa = spheres_[ia];
+    const Eigen::Vector4d& sb = spheres_[ib];
+    const Vec3 d = sa.head<3>() - sb.head<3>();
+    const double ra = sa[3], rb = sb[3];
     const double touch = ra + rb;
     const double dist2 = d.squaredNorm();
-    const models::PairModel& pm = pairs_.get(s.material[ia], s.material[ib]);
-    const double reach = (pm.mask & gap_mask) ? touch + pm.range : touch;
+    double reach = touch;
+    if (gaps) {
+      const models::PairModel& pm = pairs_.get(s.material[ia], s.material[ib]);
+      if (pm.mask & gap_mask) reach += pm.range;
+    }
     if (dist2 >= reach * reach) {
       if (list_.holds_state[p]) {
         Effects::reset(list_.history[p]);
@@ -161,6 +187,7 @@ void Simulation::pair_forces(int part) {
       }
       continue;
     }
+    const models::PairModel& pm = pairs_.get(s.material[ia], s.material[ib]);
     const double dist = std::sqrt(dist2);
     ContactKinematics k;
     k.normal = d / dist;
@@ -216,12 +243,17 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
   int count = 0;
   const Vec3 x = s.position[i];
   const double radius = s.radius[i];
+  std::uint32_t far = far_walls_[i];
   for (int w = 0; w < wall_count && count < kWallSlots; ++w) {
+    const std::uint32_t bit = w < 32 ? 1u << w : 0u;
+    if (far & bit) continue;
     if (!walls_[w]->may_touch(x, radius + margin)) continue;
     const int m = walls_[w]->find_for(i, x, radius, margin, hits + count, kWallSlots - count);
+    if (m == 0 && walls_[w]->far_from(i)) far |= bit;
     for (int h = count; h < count + m; ++h) hit_wall[h] = w;
     count += m;
   }
+  far_walls_[i] = far;
   const WallSlot* old_slots = &slots_[i * kWallSlots];
   WallSlot* new_slots = &slots_next_[i * kWallSlots];
   const int old_count = slot_count_[i];

@@ -1,6 +1,7 @@
 #include "core/mesh_wall.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace wetmix::core {
@@ -21,6 +22,9 @@ MeshWall::MeshWall(std::string name, int material, geometry::MeshScene scene,
       scene_(std::move(scene)),
       motion_(std::move(motion)),
       body_bounds_(scene_.bounds()) {
+  body_centre_ = body_bounds_.center();
+  // Twice the half-diagonal: every point a particle near the body can occupy.
+  claim_radius_ = body_bounds_.diagonal().norm();
   update(0.0);
 }
 
@@ -28,6 +32,23 @@ void MeshWall::update(double t) {
   pose_ = motion_.pose(t);
   twist_ = motion_.twist(t);
   world_bounds_ = transformed_bounds(body_bounds_, pose_);
+  if (cache_skin_ > 0.0 && drift_since_epoch() > cache_skin_) start_epoch();
+}
+
+void MeshWall::start_epoch() {
+  ++epoch_;
+  epoch_pose_ = pose_;
+}
+
+// How far any body-frame point c with |c − body_centre_| ≤ claim_radius_ has
+// moved between the epoch's pose and now, for a fixed world point: c ↦ Q c with
+// Q = pose⁻¹ ∘ epoch pose = (Rq, tq), |Q c − c| ≤ ‖Rq − I‖₂ |c − c0| + |Q c0 − c0|;
+// for a rotation ‖Rq − I‖₂ = 2 sin(θ/2) = ‖Rq − I‖_F / √2 (‖Rq − I‖_F² = 8 sin²(θ/2)).
+double MeshWall::drift_since_epoch() const {
+  const Eigen::Matrix3d rq = pose_.rotation.transpose() * epoch_pose_.rotation;
+  const Vec3 moved = pose_.to_body(epoch_pose_.apply(body_centre_)) - body_centre_;
+  const double spectral = (rq - Eigen::Matrix3d::Identity()).norm() / std::sqrt(2.0);
+  return spectral * claim_radius_ + moved.norm();
 }
 
 bool MeshWall::may_touch(const Vec3& centre, double reach) const {
@@ -63,16 +84,35 @@ void MeshWall::reset_particles(std::size_t particles, double skin) {
   cache_.assign(particles, TriangleCache{});
   cache_skin_ = skin;
   cache_slack_ = 4.0 * scene_.length_tolerance();
+  start_epoch();
 }
 
-void MeshWall::gather(TriangleCache& cache, const Vec3& centre_body, double reach) const {
+// A cache holds the triangles within search + slack + one skin of its centre,
+// as find_for's test requires. An empty one is made `far` when no triangle lies
+// even within kReachSkins skins (then its reach is that): at the gathering,
+// centre c_g (body frame, pose P_g, world point x_g); later, at x and pose P,
+// |c − c_g| ≤ |x − x_g| + |P⁻¹x_g − P_g⁻¹x_g|. The first term is ≤ one skin
+// (both within half a skin of the positions at the list rebuild, which also
+// resets the caches); the second ≤ two skins (P_g and P each within one skin of
+// the epoch pose, drift_since_epoch, for c_g and points a skin from it within
+// claim_radius_). So no triangle comes within `search` while the epoch lasts.
+void MeshWall::gather(TriangleCache& cache, const Vec3& centre_body, double search) const {
   thread_local std::vector<std::uint32_t> near;
-  scene_.triangles_near(centre_body, reach, near);
+  const double reach = search + cache_slack_ + cache_skin_;
+  const double far_reach = search + cache_slack_ + kReachSkins * cache_skin_;
+  const double claimable = claim_radius_ - kReachSkins * cache_skin_;
+  const bool may_claim =
+      claimable > 0.0 && (centre_body - body_centre_).squaredNorm() < claimable * claimable;
+  // Most particles are far: ask the wider question first, the cache's only if needed.
+  if (may_claim) scene_.triangles_near(centre_body, far_reach, near);
+  cache.far = may_claim && near.empty();
+  if (!cache.far) scene_.triangles_near(centre_body, reach, near);
   cache.centre = centre_body;
-  cache.reach = reach;
+  cache.reach = cache.far ? far_reach : reach;
   cache.overflow = near.size() > cache.triangles.size();
   cache.count = static_cast<std::uint16_t>(cache.overflow ? 0 : near.size());
   std::copy_n(near.begin(), cache.count, cache.triangles.begin());
+  cache.epoch = epoch_;
 }
 
 int MeshWall::find_for(std::size_t particle, const Vec3& centre, double radius, double margin,
@@ -87,8 +127,11 @@ int MeshWall::find_for(std::size_t particle, const Vec3& centre, double radius, 
   // gathering centre c0 (triangle inequality), so it is in the cache while
   // |c − c0| stays below reach − search; the slack absorbs round-off.
   const double allowed = cache.reach - search - cache_slack_;
-  if (cache.reach < 0.0 || allowed < 0.0 || (c - cache.centre).squaredNorm() > allowed * allowed)
-    gather(cache, c, search + cache_slack_ + cache_skin_);
+  // A far cache of an earlier epoch is gathered again, so that far_from() may
+  // answer for the new one.
+  if (cache.reach < 0.0 || allowed < 0.0 || (c - cache.centre).squaredNorm() > allowed * allowed ||
+      (cache.far && cache.epoch != epoch_))
+    gather(cache, c, search);
   if (cache.count == 0 && !cache.overflow) return 0;  // nothing within reach: most particles
   thread_local std::vector<geometry::SurfaceContact> contacts;
   if (cache.overflow)

@@ -32,10 +32,16 @@ class MeshWall final : public Wall {
   bool may_touch(const Vec3& centre, double reach) const override;
   // find() from the triangles cached for the particle: Embree is asked again
   // only when the particle has moved, in the body frame, further than the skin
-  // from where they were gathered (with radius + margin + skin).
+  // from where they were gathered (with radius + margin + skin), or
+  // kReachSkins skins for a far cache (gather()).
   int find_for(std::size_t particle, const Vec3& centre, double radius, double margin, WallHit* out,
                int max) override;
   void reset_particles(std::size_t particles, double skin) override;
+  // An empty cache gathered in this epoch near the body (far_from's proof in mesh_wall.cpp).
+  bool far_from(std::size_t particle) const override {
+    return particle < cache_.size() && cache_[particle].far && cache_[particle].epoch == epoch_;
+  }
+  std::uint64_t epoch() const override { return epoch_; }
   // Off: find_for asks Embree every time (the same contacts; for comparisons).
   void use_triangle_cache(bool on) { cache_enabled_ = on; }
 
@@ -55,19 +61,33 @@ class MeshWall final : public Wall {
 
   // The triangles within `reach` of `centre` (body frame); reach < 0: none gathered.
   static constexpr int kCachedTriangles = 14;
+  // A far cache reaches this many skins beyond the search radius: one skin for
+  // the particle's own motion since the list rebuild, two for the body's (an epoch).
+  static constexpr double kReachSkins = 3.0;
   struct TriangleCache {
     Vec3 centre = Vec3::Zero();
     double reach = -1.0;
     std::uint16_t count = 0;
     bool overflow = false;  // more than kCachedTriangles: ask Embree every time
+    bool far = false;       // nothing within kReachSkins skins: far_from() may say so
+    std::uint32_t epoch = 0;
     std::array<std::uint32_t, kCachedTriangles> triangles{};
   };
   std::vector<TriangleCache> cache_;
   double cache_skin_ = 0.0;
   double cache_slack_ = 0.0;  // round-off allowance on the reach test
   bool cache_enabled_ = true;
+  // Epochs: far_from() answers hold while the body stays within one skin of its
+  // pose at the epoch's start, for every body-frame point within claim_radius_
+  // of body_centre_.
+  std::uint32_t epoch_ = 0;
+  geometry::Pose epoch_pose_;
+  Vec3 body_centre_ = Vec3::Zero();
+  double claim_radius_ = 0.0;
 
-  void gather(TriangleCache& cache, const Vec3& centre_body, double reach) const;
+  void gather(TriangleCache& cache, const Vec3& centre_body, double search) const;
+  void start_epoch();
+  double drift_since_epoch() const;
   int to_hits(std::vector<geometry::SurfaceContact>& contacts, WallHit* out, int max) const;
 };
 

@@ -27,6 +27,7 @@ std::uint32_t Simulation::add_particle(const Vec3& x, double radius, int materia
   max_radius_ = std::max(max_radius_, radius);
   min_radius_ = store_.size() == 1 ? radius : std::min(min_radius_, radius);
   list_valid_ = false;
+  spheres_valid_ = false;
   forces_ready_ = false;
   return id;
 }
@@ -54,7 +55,15 @@ void Simulation::resume_at(double time, std::uint64_t steps) {
   }
   list_valid_ = true;
   partition_.valid = false;
+  spheres_valid_ = false;
   forces_ready_ = true;
+}
+
+void Simulation::refresh_spheres() {
+  const std::size_t n = store_.size();
+  spheres_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) spheres_[i] << store_.position[i], store_.radius[i];
+  spheres_valid_ = true;
 }
 
 void Simulation::count_used_slots() {
@@ -131,6 +140,7 @@ void Simulation::rebuild() {
   reference_ = store_.position;
   list_valid_ = true;
   partition_.valid = false;
+  spheres_valid_ = false;
   for (auto& w : walls_) w->reset_particles(store_.size(), config_.skin);
   ++rebuilds_;
 }
@@ -168,15 +178,24 @@ bool Simulation::kick_and_drift(double h) {
   const double limit = half * half;
   const bool compare = reference_.size() == n;
   auto& s = store_;
+  spheres_.resize(n);  // allocates only when particles were added
   int moved = 0;
 #pragma omp parallel for num_threads(config_.threads) reduction(| : moved) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     kick(i, h);
-    s.position[i] += dt * s.velocity[i];
+    const Vec3 x = s.position[i] + dt * s.velocity[i];
+    s.position[i] = x;
+    spheres_[i] << x, s.radius[i];
     s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
     s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
-    if (compare) moved |= (s.position[i] - reference_[i]).squaredNorm() > limit;
+    s.force[i].setZero();
+    s.torque[i].setZero();
+    s.rolling_torque[i].setZero();
+    s.rolling_resistance[i] = 0.0;
+    if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
   }
+  spheres_valid_ = true;
+  forces_cleared_ = true;
   return moved != 0;
 }
 

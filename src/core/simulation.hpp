@@ -100,10 +100,21 @@ class Simulation {
   PairList list_;
   HistoryCarrier carrier_;
   std::vector<Vec3> reference_;  // positions at the last rebuild
+  // Per particle (x, y, z, R), written by the drift and after every reorder: the
+  // pair loop's distance test reads one aligned 32-byte record per particle.
+  std::vector<Eigen::Vector4d> spheres_;
+  bool spheres_valid_ = false;
+  // The drift zeroes force, torque and the rolling torques after their last use,
+  // so the pair loop need not clear them again.
+  bool forces_cleared_ = false;
   // Per particle kWallSlots slots, the used ones first (slot_count_), the rest
   // at their defaults; slots_next_ is written while slots_ is read.
   std::vector<WallSlot> slots_, slots_next_;
   std::vector<std::uint8_t> slot_count_, slot_count_next_;
+  // Per particle, bit w: wall w said the particle cannot touch it (Wall::far_from)
+  // in the wall's epoch wall_epochs_[w]; such walls are skipped (walls 0–31).
+  std::vector<std::uint32_t> far_walls_;
+  std::vector<std::uint64_t> wall_epochs_;
   bool list_valid_ = false;
   bool forces_ready_ = false;
 
@@ -134,9 +145,11 @@ class Simulation {
   double max_radius_ = 0.0, min_radius_ = 0.0;
 
   void count_used_slots();  // after a checkpoint restored slots_
+  void refresh_spheres();
   bool needs_rebuild() const;
   void rebuild();
   void partition_pairs();
+  void expire_far_walls();  // clears the bits of walls whose epoch changed
   // Forces at the current positions, then (h > 0) the closing half kick; throws
   // InstabilityError when a particle's state went wrong.
   void forces_and_kick(double h);

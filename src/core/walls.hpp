@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace wetmix::core {
@@ -43,6 +44,13 @@ class Wall {
   // Particle indices changed (the arrays were reordered or grew): forget what
   // find_for kept. `particles` is the new count, `skin` the Verlet skin.
   virtual void reset_particles(std::size_t /*particles*/, double /*skin*/) {}
+  // True when the last find_for() for `particle` showed that it cannot touch the
+  // wall while epoch() keeps its value and the particle stays within half the
+  // skin of where it was at the last reset_particles() (the Verlet list's own
+  // rule): the caller may then skip the particle for this wall.
+  virtual bool far_from(std::size_t /*particle*/) const { return false; }
+  // Changes whenever earlier far_from() answers expire (the wall moved too far).
+  virtual std::uint64_t epoch() const { return 0; }
 
   const std::string& name() const { return name_; }
   int material() const { return material_; }
