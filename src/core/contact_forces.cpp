@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -75,8 +76,6 @@ void Simulation::forces_and_kick(double h) {
   expire_far_walls();
   const int parts = config_.threads;
   for (auto& b : buffers_) std::fill(b.walls.begin(), b.walls.end(), WallLoad{});
-  slots_next_.resize(slots_.size());
-  slot_count_next_.resize(slot_count_.size(), 0);
   int bad = 0;
 #pragma omp parallel num_threads(parts) reduction(| : bad)
   {
@@ -97,10 +96,6 @@ void Simulation::forces_and_kick(double h) {
         }
       }
     }
-  }
-  if (!walls_.empty()) {
-    slots_.swap(slots_next_);
-    slot_count_.swap(slot_count_next_);
   }
   for (auto& l : wall_loads_) l = WallLoad{};
   for (const auto& b : buffers_)
@@ -247,22 +242,23 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
   for (int w = 0; w < wall_count && count < kWallSlots; ++w) {
     const std::uint32_t bit = w < 32 ? 1u << w : 0u;
     if (far & bit) continue;
-    if (!walls_[w]->may_touch(x, radius + margin)) continue;
+    if (!walls_[w]->may_touch(x, radius + margin)) {
+      if (walls_[w]->far_outside(x, radius + margin)) far |= bit;
+      continue;
+    }
     const int m = walls_[w]->find_for(i, x, radius, margin, hits + count, kWallSlots - count);
     if (m == 0 && walls_[w]->far_from(i)) far |= bit;
     for (int h = count; h < count + m; ++h) hit_wall[h] = w;
     count += m;
   }
   far_walls_[i] = far;
-  const WallSlot* old_slots = &slots_[i * kWallSlots];
-  WallSlot* new_slots = &slots_next_[i * kWallSlots];
+  WallSlot* slots = &slots_[i * kWallSlots];
   const int old_count = slot_count_[i];
-  // Slots beyond the count stay at their defaults: only the used ones need clearing.
-  for (int k = 0; k < slot_count_next_[i]; ++k) new_slots[k] = WallSlot{};
-  if (count == 0 && old_count == 0) {
-    slot_count_next_[i] = 0;
-    return;
-  }
+  if (count == 0 && old_count == 0) return;
+  // The new contacts are written in place of the old ones, read from a copy
+  // (only this particle's part touches its slots).
+  std::array<WallSlot, kWallSlots> old_slots;
+  std::copy_n(slots, old_count, old_slots.begin());
   unsigned used = 0;
   int kept = 0;
   for (int h = 0; h < count; ++h) {
@@ -303,8 +299,7 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
     k.wall = true;
     ContactResult r;
     Effects::evaluate(k, pm.mask, pm.params, state, r);
-    if (k.overlap > 0.0 || r.holds_state)
-      new_slots[kept++] = WallSlot{hit_wall[h], k.normal, state};
+    if (k.overlap > 0.0 || r.holds_state) slots[kept++] = WallSlot{hit_wall[h], k.normal, state};
     const Vec3 f = r.normal_total() * k.normal + r.tangential;
     s.force[i] += f;
     s.torque[i] += r.torque_i - k.lever_i * k.normal.cross(r.tangential);
@@ -313,7 +308,9 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
     loads[hit_wall[h]].force -= f;
     loads[hit_wall[h]].torque -= contact.cross(f);
   }
-  slot_count_next_[i] = static_cast<std::uint8_t>(kept);
+  // Slots beyond the count stay at their defaults.
+  std::fill(slots + kept, slots + std::max(kept, old_count), WallSlot{});
+  slot_count_[i] = static_cast<std::uint8_t>(kept);
 }
 
 }  // namespace wetmix::core

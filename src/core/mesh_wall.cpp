@@ -115,6 +115,16 @@ void MeshWall::gather(TriangleCache& cache, const Vec3& centre_body, double sear
   cache.epoch = epoch_;
 }
 
+// The body's points move, in the world, as far as body-frame points do for a
+// fixed world point (|P⁻¹P_e y − y| is symmetric in the two poses): within an
+// epoch ≤ two skins between any two poses, the particle ≤ one skin, so a sphere
+// kReachSkins skins beyond the box cannot come within `reach` while it lasts.
+bool MeshWall::far_outside(const Vec3& centre, double reach) const {
+  if (cache_skin_ <= 0.0 || !cache_enabled_) return false;
+  const double clear = reach + cache_slack_ + kReachSkins * cache_skin_;
+  return world_bounds_.squaredExteriorDistance(centre) > clear * clear;
+}
+
 int MeshWall::find_for(std::size_t particle, const Vec3& centre, double radius, double margin,
                        WallHit* out, int max) {
   if (!cache_enabled_ || particle >= cache_.size() || cache_skin_ <= 0.0)

@@ -42,6 +42,8 @@ class MeshWall final : public Wall {
     return particle < cache_.size() && cache_[particle].far && cache_[particle].epoch == epoch_;
   }
   std::uint64_t epoch() const override { return epoch_; }
+  // The bounding box is kReachSkins skins further than `reach` (proof in mesh_wall.cpp).
+  bool far_outside(const Vec3& centre, double reach) const override;
   // Off: find_for asks Embree every time (the same contacts; for comparisons).
   void use_triangle_cache(bool on) { cache_enabled_ = on; }
 

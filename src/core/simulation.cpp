@@ -123,8 +123,7 @@ void Simulation::rebuild() {
   const double extra = config_.skin + pairs_.max_range();
   carrier_.save(store_, list_);
   grid_.sort(store_, 2.0 * max_radius_ + extra);
-  // Wall-contact slots move with their particles; the old arrays, now the
-  // scratch, keep their counts, so what they hold is still known.
+  // Wall-contact slots move with their particles (through the scratch arrays).
   const auto& order = grid_.order();
   slots_next_.resize(slots_.size());
   slot_count_next_.resize(slot_count_.size());
@@ -149,15 +148,16 @@ void Simulation::kick(std::size_t i, double h) {
   auto& s = store_;
   s.velocity[i] += h * (s.force[i] * s.inv_mass[i] + config_.gravity);
   Vec3 w = s.omega[i] + h * s.inv_inertia[i] * s.torque[i];
-  // CDT torques may stop the spin component they oppose, never reverse it.
+  // CDT torques may stop the spin component they oppose, never reverse it: with
+  // u = d/|d| and ω·u < 0, a change |d| > −ω·u only removes ω's component along u.
+  // Multiplied through by |d| (no square root): ω·d < 0 and |d|² > −ω·d, then
+  // ω −= (ω·d/|d|²) d.
   const Vec3 d = h * s.inv_inertia[i] * s.rolling_torque[i];
-  const double dn2 = d.squaredNorm();  // 0 unless CDT acts: no square root then
+  const double dn2 = d.squaredNorm();  // 0 unless CDT acts
   if (dn2 > 0.0) {
-    const double dn = std::sqrt(dn2);
-    const Vec3 u = d / dn;
-    const double along = w.dot(u);
-    if (along < 0.0 && dn > -along)
-      w -= along * u;
+    const double along = w.dot(d);  // |d| (ω·u)
+    if (along < 0.0 && dn2 > -along)
+      w -= (along / dn2) * d;
     else
       w += d;
   }

@@ -108,7 +108,8 @@ class Simulation {
   // so the pair loop need not clear them again.
   bool forces_cleared_ = false;
   // Per particle kWallSlots slots, the used ones first (slot_count_), the rest
-  // at their defaults; slots_next_ is written while slots_ is read.
+  // at their defaults; updated in place by wall_forces. slots_next_ and
+  // slot_count_next_ are the scratch of the reorder at a rebuild.
   std::vector<WallSlot> slots_, slots_next_;
   std::vector<std::uint8_t> slot_count_, slot_count_next_;
   // Per particle, bit w: wall w said the particle cannot touch it (Wall::far_from)

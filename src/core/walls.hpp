@@ -51,6 +51,9 @@ class Wall {
   virtual bool far_from(std::size_t /*particle*/) const { return false; }
   // Changes whenever earlier far_from() answers expire (the wall moved too far).
   virtual std::uint64_t epoch() const { return 0; }
+  // For a sphere may_touch() rejected: true when it cannot touch the wall under
+  // far_from()'s conditions either (the caller may then skip it the same way).
+  virtual bool far_outside(const Vec3& /*centre*/, double /*reach*/) const { return false; }
 
   const std::string& name() const { return name_; }
   int material() const { return material_; }

@@ -39,6 +39,7 @@ struct ContactResult {
   double normal_damping = 0.0;     // dashpot part
   double normal_cohesion = 0.0;    // attraction (cohesion, liquid bridge), subtracted
   double contact_radius = 0.0;     // Hertz contact radius a = sqrt(R* δn), set by the base model
+  double damping_root = 0.0;       // sqrt(a m*), set with it (Hertz–Mindlin's dashpots)
   bool holds_state = false;        // a gap effect keeps history (a liquid bridge exists)
   Vec3 tangential = Vec3::Zero();  // force on i in the tangent plane
   Vec3 torque_i = Vec3::Zero();    // torques that are not tangential force × lever

@@ -40,8 +40,10 @@ struct EffectSet {
   // One contact: normal hooks of every enabled effect, then tangential hooks
   // (which read the normal force); across a gap only gap-acting effects run
   // and the others forget their history.
-  static void evaluate(const ContactKinematics& k, EffectMask mask, const Params& p, States& s,
-                       ContactResult& r) {
+  // Inlined into the pair and wall loops: the kinematics then stay in registers
+  // instead of going through memory for every contact.
+  [[gnu::always_inline]] static void evaluate(const ContactKinematics& k, EffectMask mask,
+                                              const Params& p, States& s, ContactResult& r) {
     if (k.overlap > 0.0) {
       for_each([&]<std::size_t I, class Effect>() {
         if (mask & (EffectMask{1} << I)) Effect::normal(k, std::get<I>(p), std::get<I>(s), r);

@@ -45,6 +45,8 @@ HertzMindlin::Params HertzMindlin::configure(const PairInputs& in) {
   const double e = in.number("restitution", 0.5);
   if (!(e > 0.0 && e <= 1.0)) throw EffectConfigError("restitution", "must lie in (0, 1]");
   p.damping = -2.0 * std::sqrt(5.0 / 6.0) * damping_ratio_from_restitution(e);
+  p.normal_damping = p.damping * std::sqrt(2.0 * p.e_star);
+  p.tangential_damping = p.damping * std::sqrt(8.0 * p.g_star);
   p.mu_s = in.number("static_friction", 0.5);
   if (p.mu_s < 0.0) throw EffectConfigError("static_friction", "must be >= 0");
   const std::string cap = in.option("cap_normal_force", "contact");

@@ -20,6 +20,10 @@ struct HertzMindlin : EffectBase {
     double damping = 0.0;  // −2 sqrt(5/6) β ≥ 0, β = ln e/sqrt(ln²e + π²)
     double mu_s = 0.0;     // static friction coefficient
     CapForce cap = CapForce::Contact;
+    // Per pair, so a contact needs one square root for both dashpots:
+    // sqrt(Sn m*) = sqrt(2E*) sqrt(a m*), sqrt(St m*) = sqrt(8G*) sqrt(a m*), a = sqrt(R*δ).
+    double normal_damping = 0.0;      // damping sqrt(2E*)
+    double tangential_damping = 0.0;  // damping sqrt(8G*)
   };
   struct State {
     Vec3 spring = Vec3::Zero();  // tangential displacement ξ
@@ -35,8 +39,9 @@ struct HertzMindlin : EffectBase {
     const double a = std::sqrt(k.r_eff * k.overlap);
     const double sn = 2.0 * p.e_star * a;
     r.contact_radius = a;
+    r.damping_root = std::sqrt(a * k.m_eff);
     r.normal_elastic += (2.0 / 3.0) * sn * k.overlap;
-    r.normal_damping -= p.damping * std::sqrt(sn * k.m_eff) * k.normal_speed();
+    r.normal_damping -= p.normal_damping * r.damping_root * k.normal_speed();
   }
 
   // Ft = −St ξ − γt vt, St = 8 G* sqrt(R*δ) (paper eq. 2, Mindlin), γt = −2 sqrt(5/6) β
@@ -56,7 +61,7 @@ struct HertzMindlin : EffectBase {
     const double st = 8.0 * p.g_star * r.contact_radius;
     const double fn = p.cap == CapForce::Contact ? r.normal_contact() : r.normal_elastic;
     const double limit = p.mu_s * std::max(fn, 0.0);
-    const Vec3 trial = -st * s.spring - p.damping * std::sqrt(st * k.m_eff) * vt_now;
+    const Vec3 trial = -st * s.spring - p.tangential_damping * r.damping_root * vt_now;
     const double f2 = trial.squaredNorm();
     if (f2 > limit * limit) {
       // Sliding: the force sits on the Coulomb limit and the spring is reset to

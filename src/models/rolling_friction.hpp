@@ -63,7 +63,7 @@ struct RollingFriction : EffectBase {
     const double len = w.norm();
     if (len == 0.0) return;
     const Vec3 wt = w - w.dot(k.normal) * k.normal;
-    const Vec3 tau = p.mu_r * fn * k.r_eff * wt / len;
+    const Vec3 tau = (p.mu_r * fn * k.r_eff / len) * wt;
     r.rolling_i -= tau;
     if (!k.wall) r.rolling_j += tau;
   }
