@@ -1,7 +1,8 @@
 // MeshWall's per-particle triangle cache changes nothing: grains stirred by a
 // turning blade in a closed box follow bit for bit the trajectories they follow
-// when every step asks Embree afresh (the cache only skips the BVH walk), on one
-// and on two threads.
+// when every step asks Embree afresh (the cache only skips the BVH walk, and the
+// far-wall skipping of Wall::far_from only the particles that cannot reach a
+// body within the body's epoch), on one and on two threads.
 #include <gtest/gtest.h>
 
 #include "mesh_wall_fixture.hpp"
@@ -15,6 +16,8 @@ struct Outcome {
   std::vector<Vec3> position, velocity, omega;  // by particle id
   std::vector<core::WallLoad> loads;
   std::uint64_t rebuilds = 0;
+  std::uint64_t blade_epochs = 0;  // started by the blade's turning or by rebuilds
+  std::size_t far_from_blade = 0;  // particles the blade called far at the end
 };
 
 Outcome stir(bool cache, int threads) {
@@ -51,6 +54,8 @@ Outcome stir(bool cache, int threads) {
   }
   o.loads = run.wall_loads();
   o.rebuilds = run.rebuild_count();
+  o.blade_epochs = run.walls()[1]->epoch();
+  for (std::size_t i = 0; i < p.size(); ++i) o.far_from_blade += run.walls()[1]->far_from(i);
   return o;
 }
 
@@ -77,6 +82,11 @@ TEST(MeshWallTriangleCache, SameTrajectoriesAsFreshQueries) {
   // The run does exercise the walls: the blade carries load, grains were rebuilt around.
   EXPECT_GT(fresh.loads[1].force.norm(), 0.0);
   EXPECT_GT(fresh.rebuilds, 3u);
+  // The skipping is exercised: the turning blade ends epochs of its own (more than
+  // the rebuilds), and grains away from it were called far.
+  EXPECT_GT(cached.blade_epochs, cached.rebuilds);
+  EXPECT_GT(cached.far_from_blade, 0u);
+  EXPECT_EQ(fresh.far_from_blade, 0u);  // without the cache nothing is claimed
 }
 
 TEST(MeshWallTriangleCache, SameTrajectoriesOnTwoThreads) {
