@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,10 +72,10 @@ void Simulation::partition_pairs() {
 
 void Simulation::forces_and_kick(double h) {
   if (!partition_.valid) partition_pairs();
+  if (!spheres_valid_) refresh_spheres();
+  expire_far_walls();
   const int parts = config_.threads;
   for (auto& b : buffers_) std::fill(b.walls.begin(), b.walls.end(), WallLoad{});
-  slots_next_.resize(slots_.size());
-  slot_count_next_.resize(slot_count_.size(), 0);
   int bad = 0;
 #pragma omp parallel num_threads(parts) reduction(| : bad)
   {
@@ -96,22 +97,34 @@ void Simulation::forces_and_kick(double h) {
       }
     }
   }
-  if (!walls_.empty()) {
-    slots_.swap(slots_next_);
-    slot_count_.swap(slot_count_next_);
-  }
   for (auto& l : wall_loads_) l = WallLoad{};
   for (const auto& b : buffers_)
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       wall_loads_[w].force += b.walls[w].force;
       wall_loads_[w].torque += b.walls[w].torque;
     }
+  forces_cleared_ = false;
   if (bad) check_state();
+}
+
+void Simulation::expire_far_walls() {
+  const std::size_t n = store_.size();
+  if (far_walls_.size() != n) far_walls_.assign(n, 0);  // grows with the particles only
+  wall_epochs_.resize(walls_.size(), ~std::uint64_t{0});
+  std::uint32_t expired = 0;
+  for (std::size_t w = 0; w < walls_.size() && w < 32; ++w) {
+    const std::uint64_t e = walls_[w]->epoch();
+    if (e != wall_epochs_[w]) expired |= 1u << w;
+    wall_epochs_[w] = e;
+  }
+  if (expired == 0) return;
+  for (auto& bits : far_walls_) bits &= ~expired;
 }
 
 void Simulation::clear_own_forces(int part) {
   auto& s = store_;
-  for (std::uint32_t i = partition_.first_index[part]; i < partition_.first_index[part + 1]; ++i) {
+  for (std::uint32_t i = partition_.first_index[part];
+       i < partition_.first_index[part + 1] && !forces_cleared_; ++i) {
     s.force[i].setZero();
     s.torque[i].setZero();
     s.rolling_torque[i].setZero();
@@ -146,14 +159,22 @@ void Simulation::pair_forces(int part) {
       b.resistance[k] += m;
     }
   };
+  // Without gap effects a pair interacts only when touching: the distance test
+  // needs no material lookup.
+  const bool gaps = pairs_.max_range() > 0.0;
   for (std::size_t p = partition_.first_pair[part]; p < partition_.first_pair[part + 1]; ++p) {
     const auto [ia, ib] = list_.pairs[p];
-    const Vec3 d = s.position[ia] - s.position[ib];
-    const double ra = s.radius[ia], rb = s.radius[ib];
+    const Eigen::Vector4d& sa = spheres_[ia];
+    const Eigen::Vector4d& sb = spheres_[ib];
+    const Vec3 d = sa.head<3>() - sb.head<3>();
+    const double ra = sa[3], rb = sb[3];
     const double touch = ra + rb;
     const double dist2 = d.squaredNorm();
-    const models::PairModel& pm = pairs_.get(s.material[ia], s.material[ib]);
-    const double reach = (pm.mask & gap_mask) ? touch + pm.range : touch;
+    double reach = touch;
+    if (gaps) {
+      const models::PairModel& pm = pairs_.get(s.material[ia], s.material[ib]);
+      if (pm.mask & gap_mask) reach += pm.range;
+    }
     if (dist2 >= reach * reach) {
       if (list_.holds_state[p]) {
         Effects::reset(list_.history[p]);
@@ -161,6 +182,7 @@ void Simulation::pair_forces(int part) {
       }
       continue;
     }
+    const models::PairModel& pm = pairs_.get(s.material[ia], s.material[ib]);
     const double dist = std::sqrt(dist2);
     ContactKinematics k;
     k.normal = d / dist;
@@ -216,21 +238,27 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
   int count = 0;
   const Vec3 x = s.position[i];
   const double radius = s.radius[i];
+  std::uint32_t far = far_walls_[i];
   for (int w = 0; w < wall_count && count < kWallSlots; ++w) {
-    if (!walls_[w]->may_touch(x, radius + margin)) continue;
+    const std::uint32_t bit = w < 32 ? 1u << w : 0u;
+    if (far & bit) continue;
+    if (!walls_[w]->may_touch(x, radius + margin)) {
+      if (walls_[w]->far_outside(x, radius + margin)) far |= bit;
+      continue;
+    }
     const int m = walls_[w]->find_for(i, x, radius, margin, hits + count, kWallSlots - count);
+    if (m == 0 && walls_[w]->far_from(i)) far |= bit;
     for (int h = count; h < count + m; ++h) hit_wall[h] = w;
     count += m;
   }
-  const WallSlot* old_slots = &slots_[i * kWallSlots];
-  WallSlot* new_slots = &slots_next_[i * kWallSlots];
+  far_walls_[i] = far;
+  WallSlot* slots = &slots_[i * kWallSlots];
   const int old_count = slot_count_[i];
-  // Slots beyond the count stay at their defaults: only the used ones need clearing.
-  for (int k = 0; k < slot_count_next_[i]; ++k) new_slots[k] = WallSlot{};
-  if (count == 0 && old_count == 0) {
-    slot_count_next_[i] = 0;
-    return;
-  }
+  if (count == 0 && old_count == 0) return;
+  // The new contacts are written in place of the old ones, read from a copy
+  // (only this particle's part touches its slots).
+  std::array<WallSlot, kWallSlots> old_slots;
+  std::copy_n(slots, old_count, old_slots.begin());
   unsigned used = 0;
   int kept = 0;
   for (int h = 0; h < count; ++h) {
@@ -271,8 +299,7 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
     k.wall = true;
     ContactResult r;
     Effects::evaluate(k, pm.mask, pm.params, state, r);
-    if (k.overlap > 0.0 || r.holds_state)
-      new_slots[kept++] = WallSlot{hit_wall[h], k.normal, state};
+    if (k.overlap > 0.0 || r.holds_state) slots[kept++] = WallSlot{hit_wall[h], k.normal, state};
     const Vec3 f = r.normal_total() * k.normal + r.tangential;
     s.force[i] += f;
     s.torque[i] += r.torque_i - k.lever_i * k.normal.cross(r.tangential);
@@ -281,7 +308,9 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
     loads[hit_wall[h]].force -= f;
     loads[hit_wall[h]].torque -= contact.cross(f);
   }
-  slot_count_next_[i] = static_cast<std::uint8_t>(kept);
+  // Slots beyond the count stay at their defaults.
+  std::fill(slots + kept, slots + std::max(kept, old_count), WallSlot{});
+  slot_count_[i] = static_cast<std::uint8_t>(kept);
 }
 
 }  // namespace wetmix::core
