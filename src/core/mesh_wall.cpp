@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
+
+#include "geometry/closest_point.hpp"
 
 namespace wetmix::core {
 
@@ -113,6 +116,20 @@ void MeshWall::gather(TriangleCache& cache, const Vec3& centre_body, double sear
   cache.count = static_cast<std::uint16_t>(cache.overflow ? 0 : near.size());
   std::copy_n(near.begin(), cache.count, cache.triangles.begin());
   cache.epoch = epoch_;
+  cache.nearest = nearest_cached(cache);
+}
+
+double MeshWall::nearest_cached(const TriangleCache& cache) const {
+  const geometry::TriangleMesh& mesh = scene_.mesh();
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < cache.count; ++k) {
+    const geometry::Triangle& t = mesh.triangles[cache.triangles[k]];
+    const Vec3 p = geometry::closest_point_on_triangle(cache.centre, mesh.vertices[t[0]],
+                                                       mesh.vertices[t[1]], mesh.vertices[t[2]])
+                       .point;
+    nearest2 = std::min(nearest2, (p - cache.centre).squaredNorm());
+  }
+  return std::sqrt(nearest2);
 }
 
 // The body's points move, in the world, as far as body-frame points do for a
@@ -143,6 +160,11 @@ int MeshWall::find_for(std::size_t particle, const Vec3& centre, double radius, 
       (cache.far && cache.epoch != epoch_))
     gather(cache, c, search);
   if (cache.count == 0 && !cache.overflow) return 0;  // nothing within reach: most particles
+  // Every cached triangle is at least nearest − |c − c0| from c: none within
+  // `search` while |c − c0| < nearest − search (the slack covers the round-off of
+  // the exact test), so grains near a wall but not touching it skip that test.
+  const double clear = cache.nearest - search - cache_slack_;
+  if (!cache.overflow && clear > 0.0 && (c - cache.centre).squaredNorm() < clear * clear) return 0;
   thread_local std::vector<geometry::SurfaceContact> contacts;
   if (cache.overflow)
     scene_.query(c, search, contacts);

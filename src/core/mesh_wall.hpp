@@ -73,6 +73,7 @@ class MeshWall final : public Wall {
     bool overflow = false;  // more than kCachedTriangles: ask Embree every time
     bool far = false;       // nothing within kReachSkins skins: far_from() may say so
     std::uint32_t epoch = 0;
+    double nearest = 0.0;  // distance from centre to the nearest cached triangle
     std::array<std::uint32_t, kCachedTriangles> triangles{};
   };
   std::vector<TriangleCache> cache_;
@@ -88,6 +89,7 @@ class MeshWall final : public Wall {
   double claim_radius_ = 0.0;
 
   void gather(TriangleCache& cache, const Vec3& centre_body, double search) const;
+  double nearest_cached(const TriangleCache& cache) const;
   void start_epoch();
   double drift_since_epoch() const;
   int to_hits(std::vector<geometry::SurfaceContact>& contacts, WallHit* out, int max) const;
