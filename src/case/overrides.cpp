@@ -49,22 +49,13 @@ Override split_override(const std::string& argument, const std::string& file) {
   return o;
 }
 
-std::string quoted_key(const std::string& key) {
-  std::string out = "\"";
-  for (char c : key) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 // Parses `"k1"."k2"... = VALUE` with the override as source; a bare word becomes a string.
 toml::table parse_value_document(const Override& o, std::size_t first_segment,
                                  const OverrideError& error) {
   std::string keys;
   for (std::size_t i = first_segment; i < o.segments.size(); ++i) {
     if (!keys.empty()) keys.append(".");
-    keys.append(quoted_key(o.segments[i]));
+    keys.append(toml_quoted(o.segments[i]));
   }
   const std::string source = std::string(kOverrideTag) + o.path;
   try {
@@ -77,7 +68,7 @@ toml::table parse_value_document(const Override& o, std::size_t first_segment,
     }
   }
   if (o.value_text.find('\n') != std::string::npos) error.fail("VALUE spans several lines");
-  return toml::parse(keys + " = " + quoted_key(o.value_text), source);
+  return toml::parse(keys + " = " + toml_quoted(o.value_text), source);
 }
 
 std::optional<std::size_t> as_index(const std::string& segment) {
@@ -187,6 +178,15 @@ void apply_one(toml::table& root, const Override& o, const std::string& file,
 }
 
 }  // namespace
+
+std::string toml_quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
 
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
                      const std::string& file) {

@@ -8,6 +8,9 @@
 
 namespace wetmix::casefile {
 
+// TEXT as a TOML basic string (quotes and backslashes escaped): a key or a string value.
+std::string toml_quoted(const std::string& text);
+
 // Applies each "PATH=VALUE" in order. Array entries are named by their `name` (interactions by
 // "a-b" of their materials, either order) or by their index. VALUE is parsed as a TOML value; a
 // bare word becomes a string. Nodes it creates carry the source path "--set PATH", so the

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "case/case_spec.hpp"
+#include "case/overrides.hpp"
 #include "validate/atomic_file.hpp"
 #include "validate/diagnose.hpp"
 
@@ -24,15 +25,6 @@ std::vector<std::string> winner_overrides(const CandidateResult& w) {
   return w.candidate.overrides(values);
 }
 
-std::string toml_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 // `"PATH" = VALUE` for the [set] table of an extending case; VALUE as --set reads it (TOML, or
 // a bare word as a string).
 std::string set_line(const std::string& override_text) {
@@ -42,9 +34,9 @@ std::string set_line(const std::string& override_text) {
   try {
     (void)toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
-    value = toml_string(value);
+    value = casefile::toml_quoted(value);
   }
-  return toml_string(path) + " = " + value + "\n";
+  return casefile::toml_quoted(path) + " = " + value + "\n";
 }
 
 }  // namespace
@@ -58,7 +50,7 @@ std::filesystem::path apply_diagnosis(const Diagnosis& d, const CandidateResult&
       "# Written by `wetmix diagnose {}` --apply: {} ({}), at the fitted values.\n"
       "extends = {}\n\n[set]\n",
       d.study.file.filename().string(), winner.candidate.description(), winner.candidate.id,
-      toml_string(case_file.filename().string()));
+      casefile::toml_quoted(case_file.filename().string()));
   for (const auto& o : overrides) text += set_line(o);
   const auto diagnosed_case =
       case_file.parent_path() / (case_file.stem().string() + ".diagnosed.toml");
