@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "validate/atomic_file.hpp"
@@ -32,6 +33,35 @@ std::string table_row(const PointComparison& p, bool peer) {
   return row + "\n";
 }
 
+// Failing points counted by liquid-bridge regime, in the order of moisture.
+std::map<std::string, int> failing_by_regime(const Comparison& c) {
+  std::map<std::string, int> count;
+  for (const auto& p : c.points)
+    if (!p.pass && p.regime) ++count[*p.regime];
+  return count;
+}
+
+// Where the failing points lie in the paper's regimes (§3.1.2). The linear cohesion model is
+// the paper's for the pendular to capillary states ("suitable from 0 % to" the capillary bound,
+// §3.1.2 and conclusions); failing points beyond it are named as outside the model's range.
+std::string regime_summary(const Comparison& c) {
+  const auto count = failing_by_regime(c);
+  if (count.empty()) return "";
+  std::string out = "\nFailing points by liquid-bridge regime:";
+  for (const char* regime : {"pendular", "funicular", "capillary", "slurry"})
+    if (auto it = count.find(regime); it != count.end())
+      out += fmt::format(" {} {},", regime, it->second);
+  out.back() = '.';
+  out += "\n";
+  if (auto it = count.find("slurry"); it != count.end())
+    out += fmt::format(
+        "\n{} failing point{} in the slurry regime, beyond the capillary state: outside the "
+        "range the paper gives the linear cohesion model (§3.1.2). A slurry needs an effect of "
+        "its own (docs/adding-an-effect.md).\n",
+        it->second, it->second == 1 ? " lies" : "s lie");
+  return out;
+}
+
 std::string failing_section(const Comparison& c) {
   std::string out = "\n## Failing points\n\n";
   if (c.failing_count() == 0) return out + "None.\n";
@@ -41,7 +71,7 @@ std::string failing_section(const Comparison& c) {
                        condition_label(c, p), p.point.line, p.relative_error, c.tolerance);
     out += p.regime ? fmt::format("; liquid-bridge regime: {}\n", *p.regime) : "\n";
   }
-  return out;
+  return out + regime_summary(c);
 }
 
 }  // namespace
@@ -96,6 +126,8 @@ nlohmann::json summary_json(const Comparison& c, const ReportContext& ctx) {
     if (p.regime) f["regime"] = *p.regime;
     j["failing_points"].push_back(f);
   }
+  j["failing_by_regime"] = nlohmann::json::object();
+  for (const auto& [regime, n] : failing_by_regime(c)) j["failing_by_regime"][regime] = n;
   j["runs"] = {{"total", ctx.runs_total}, {"executed", ctx.runs_executed}};
   return j;
 }

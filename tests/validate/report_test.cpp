@@ -2,6 +2,7 @@
 // with its EDEM values (Table 7) as the peer.
 #include "validate/report.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -82,4 +83,34 @@ TEST(ValidateReport, ComparisonPlotWithReferenceCurve) {
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
   EXPECT_FALSE(fs::exists(dir / "comparison.png.tmp"));
   fs::remove_all(dir);
+}
+
+// Paper §3.1.2: the linear cohesion model is meant for pendular to capillary bridges; failing
+// points in the slurry regime are counted and named as outside its range, others are not.
+TEST(ValidateReport, FailingPointsAreCountedByRegimeAndSlurryIsNamed) {
+  Comparison c = pebble_comparison();  // every point fails (10 % > 5 %)
+  const ReportContext ctx{"study.toml", "angle_of_repose.mean_deg", "hertz_mindlin", false, 6, 6};
+  for (auto& p : c.points) p.regime = "capillary";
+  std::string md = report_markdown(c, ctx);
+  EXPECT_NE(md.find(fmt::format("Failing points by liquid-bridge regime: capillary {}.",
+                                c.points.size())),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("slurry regime"), std::string::npos) << md;
+  c.points[0].regime = "pendular";
+  c.points[c.points.size() - 1].regime = "slurry";
+  c.points[c.points.size() - 2].regime = "slurry";
+  md = report_markdown(c, ctx);
+  EXPECT_NE(
+      md.find(fmt::format("regime: pendular 1, capillary {}, slurry 2.", c.points.size() - 3)),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("2 failing points lie in the slurry regime"), std::string::npos) << md;
+  const auto j = summary_json(c, ctx);
+  EXPECT_EQ(j["failing_by_regime"]["slurry"], 2);
+  EXPECT_EQ(j["failing_by_regime"]["pendular"], 1);
+  c.points[c.points.size() - 1].replicates = {c.points[c.points.size() - 1].point.measured.mean};
+  c.points[c.points.size() - 2].replicates = {c.points[c.points.size() - 2].point.measured.mean};
+  evaluate(c);  // the two slurry points now pass: no sentence about the slurry
+  EXPECT_EQ(report_markdown(c, ctx).find("slurry regime"), std::string::npos);
 }
