@@ -9,8 +9,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "case/case_spec.hpp"
 #include "case/input_error.hpp"
 #include "validate/compare_command.hpp"
+#include "validate/measurements.hpp"
 
 using namespace wetmix::validate;
 namespace fs = std::filesystem;
@@ -89,4 +91,47 @@ TEST(ValidateStudy, BadStudiesExitTwoWithOneLineNamingTheKey) {
   }
   EXPECT_GE(checked, 13);
   fs::remove_all(out);
+}
+
+// The study files shipped beside the cases (not those diagnose writes).
+static std::vector<fs::path> shipped_studies() {
+  std::vector<fs::path> files;
+  for (const auto& dir : fs::directory_iterator(fs::path(WETMIX_SOURCE_DIR) / "cases")) {
+    if (!dir.is_directory()) continue;
+    for (const auto& entry : fs::directory_iterator(dir.path())) {
+      const auto name = entry.path().filename().string();
+      if (name.starts_with("study") && entry.path().extension() == ".toml" &&
+          name.find(".diagnosed.") == std::string::npos)
+        files.push_back(entry.path());
+    }
+  }
+  return files;
+}
+
+// Every study shipped in cases/ reads, and its case (and probe case) loads with each measured
+// row's conditions applied as --set overrides: a study that names a wrong file, key or column
+// would only fail after hours of runs.
+TEST(ValidateStudy, EveryShippedStudyLoadsWithEachMeasuredCondition) {
+  const auto files = shipped_studies();
+  EXPECT_GE(files.size(), 6u);  // each case with measurements: its study and its probe study
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    Study s;
+    ASSERT_NO_THROW(s = load_study(file));
+    std::vector<std::string> columns;
+    for (const auto& c : s.conditions) columns.push_back(c.column);
+    const auto rows = read_measurements(s.measurements, columns, s.value_column);
+    ASSERT_FALSE(rows.empty());
+    for (const auto& row : rows) {
+      std::vector<std::string> overrides = s.fixed;
+      for (std::size_t k = 0; k < s.conditions.size(); ++k)
+        overrides.push_back(s.conditions[k].case_path + "=" +
+                            std::to_string(row.condition_values[k]));
+      SCOPED_TRACE("CSV line " + std::to_string(row.line));
+      EXPECT_NO_THROW(wetmix::casefile::load_case(s.case_file, overrides));
+      if (s.probe_case) {
+        EXPECT_NO_THROW(wetmix::casefile::load_case(*s.probe_case, overrides));
+      }
+    }
+  }
 }
