@@ -73,7 +73,12 @@ int execute_runs(const Study& study, std::vector<PlannedRun>& runs,
   mpi_barrier();
   const int threads = threads_per_run(which.size(), jobs);
   for (std::size_t r : which) {
-    Command cmd{{wetmix.string(), "run", study.case_file.string()}, runs[r].dir / "run.log"};
+    // Several runs share the cores: OpenMP threads that spin while they wait for each other
+    // burn the time the other runs need (a two-thread mixer run among four jobs on 2 cores took
+    // ~3x the CPU time per step of a one-thread run); so they sleep unless the user says.
+    Command cmd{{wetmix.string(), "run", study.case_file.string()},
+                runs[r].dir / "run.log",
+                {"OMP_WAIT_POLICY=PASSIVE"}};
     for (const auto& o : runs[r].overrides) cmd.argv.insert(cmd.argv.end(), {"--set", o});
     cmd.argv.insert(cmd.argv.end(), {"--output", runs[r].dir.string(), "--threads",
                                      std::to_string(threads), "--quiet"});

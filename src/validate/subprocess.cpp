@@ -9,13 +9,33 @@
 #include <mutex>
 #include <thread>
 
+extern char** environ;
+
 namespace wetmix::validate {
+namespace {
+
+// The parent's environment plus the defaults it does not set, as execvpe wants it.
+std::vector<std::string> child_environment(const std::vector<std::string>& defaults) {
+  std::vector<std::string> env;
+  for (char** e = environ; e && *e; ++e) env.emplace_back(*e);
+  for (const auto& d : defaults) {
+    const std::string name = d.substr(0, d.find('='));
+    if (!std::getenv(name.c_str())) env.push_back(d);
+  }
+  return env;
+}
+
+}  // namespace
 
 int run_command(const Command& command) {
   if (command.argv.empty()) return 127;
   std::vector<char*> argv;  // built before fork: the child only dup2s and execs
   for (const auto& a : command.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  const std::vector<std::string> env = child_environment(command.env_defaults);
+  std::vector<char*> envp;
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
   const int log = ::open(command.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log < 0) return 127;
   const pid_t pid = ::fork();
@@ -28,7 +48,7 @@ int run_command(const Command& command) {
     ::dup2(log, STDERR_FILENO);
     const int devnull = ::open("/dev/null", O_RDONLY);
     if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
-    ::execvp(argv[0], argv.data());
+    ::execvpe(argv[0], argv.data(), envp.data());
     ::_exit(127);
   }
   ::close(log);

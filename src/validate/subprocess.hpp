@@ -11,6 +11,8 @@ namespace wetmix::validate {
 struct Command {
   std::vector<std::string> argv;  // argv[0] is the program's path (or a name found on PATH)
   std::filesystem::path log;      // stdout and stderr go here (truncated first)
+  // "NAME=VALUE" entries set in the child's environment unless the parent's already has NAME.
+  std::vector<std::string> env_defaults;
 };
 
 // Runs one command and waits. Returns its exit code, 128 + signal when killed, 127 when it

@@ -2,7 +2,7 @@
 # wetmix executable is part of the build.
 wetmix_test(validate_unit_tests
   SOURCES statistics_test.cpp measurements_test.cpp study_test.cpp run_cache_test.cpp
-          ledger_test.cpp report_test.cpp
+          ledger_test.cpp report_test.cpp subprocess_test.cpp
   LIBS wetmix_validate wetmix_case
   LABELS unit validate)
 
