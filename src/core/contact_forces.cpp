@@ -24,6 +24,22 @@ std::uint32_t lower_index(const std::array<std::uint32_t, 2>& pair) {
 
 }  // namespace
 
+std::vector<double> Simulation::phase_one_costs() const {
+  // Rough cost units per particle of the first phase, from the 1-thread profile:
+  // every listed pair's distance test 1, a touching pair's contact ~8 in all
+  // (holds_state: touching at the last step), the far-wall bits of a particle 1,
+  // a particle touching a wall (used slots) ~40 (exact query and contact forces).
+  constexpr double kPair = 1.0, kTouching = 7.0, kParticle = 1.0, kWallContact = 40.0;
+  std::vector<double> cost(store_.size(), kParticle);
+  const auto& pairs = list_.pairs;
+  for (std::size_t p = 0; p < pairs.size(); ++p)
+    cost[lower_index(pairs[p])] += kPair + (list_.holds_state[p] ? kTouching : 0.0);
+  if (!walls_.empty())
+    for (std::size_t i = 0; i < cost.size(); ++i)
+      if (slot_count_[i] > 0) cost[i] += kWallContact;
+  return cost;
+}
+
 void Simulation::partition_pairs() {
   const int parts = config_.threads;
   const auto n = static_cast<std::uint32_t>(store_.size());
@@ -40,19 +56,23 @@ void Simulation::partition_pairs() {
   pt.spill_end.assign(parts, n);
   pt.first_index[0] = 0;
   pt.first_pair[0] = 0;
+  // Equal estimated work per part (pairs and wall contacts, phase_one_costs):
+  // part t starts at the first particle where the running cost reaches t/parts.
+  std::vector<double> cost;
+  if (parts > 1 && sorted) cost = phase_one_costs();
+  double total = 0.0;
+  for (double c : cost) total += c;
+  double running = 0.0;
+  std::uint32_t i = 0;
   for (int t = 1; t < parts && sorted; ++t) {
-    // Equal pair counts per part; without pairs, equal particle counts.
-    std::uint32_t first = static_cast<std::uint32_t>(std::uint64_t{n} * t / parts);
-    if (count > 0) {
-      const std::size_t target = count * static_cast<std::size_t>(t) / parts;
-      first = target < count ? lower_index(pairs[target]) : n;
-    }
-    first = std::max(first, pt.first_index[t - 1]);
+    const double target = total * t / parts;
+    while (i < n && running + cost[i] <= target) running += cost[i++];
+    const std::uint32_t first = std::max(i, pt.first_index[t - 1]);
     pt.first_index[t] = first;
     auto begin = pairs.begin() + static_cast<std::ptrdiff_t>(pt.first_pair[t - 1]);
     pt.first_pair[t] = static_cast<std::size_t>(
         std::lower_bound(begin, pairs.end(), first,
-                         [](const auto& pr, std::uint32_t i) { return lower_index(pr) < i; }) -
+                         [](const auto& pr, std::uint32_t k) { return lower_index(pr) < k; }) -
         pairs.begin());
   }
   for (int t = 0; t < parts; ++t) {
@@ -75,26 +95,28 @@ void Simulation::forces_and_kick(double h) {
   if (!spheres_valid_) refresh_spheres();
   expire_far_walls();
   const int parts = config_.threads;
-  for (auto& b : buffers_) std::fill(b.walls.begin(), b.walls.end(), WallLoad{});
+  const auto n = static_cast<std::uint32_t>(store_.size());
   int bad = 0;
 #pragma omp parallel num_threads(parts) reduction(| : bad)
   {
     const int thread = omp_get_thread_num(), stride = omp_get_num_threads();
+    // Phase 1, per part: its pairs, then the wall contacts of its own particles
+    // (both write only the part's particles and its spill buffer).
     for (int t = thread; t < parts; t += stride) {
       clear_own_forces(t);
       pair_forces(t);
+      part_wall_forces(t);
     }
 #pragma omp barrier
-    for (int t = thread; t < parts; t += stride) {
-      add_spills(t);
-      WallLoad* loads = buffers_[t].walls.data();
-      for (std::uint32_t i = partition_.first_index[t]; i < partition_.first_index[t + 1]; ++i) {
-        if (!walls_.empty()) wall_forces(i, loads);
-        if (h > 0.0) {
-          kick(i, h);
-          bad |= !state_ok(i);
-        }
-      }
+    // Phase 2, equal particle counts per thread (the kick costs the same for
+    // every particle): the spilled shares, then the closing half kick. Each
+    // particle is written by one thread only; the parts are all complete.
+    const std::uint32_t lo = static_cast<std::uint32_t>(std::uint64_t{n} * thread / stride);
+    const std::uint32_t hi = static_cast<std::uint32_t>(std::uint64_t{n} * (thread + 1) / stride);
+    add_spills(lo, hi);
+    for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {
+      kick(i, h);
+      bad |= !state_ok(i);
     }
   }
   for (auto& l : wall_loads_) l = WallLoad{};
@@ -105,6 +127,16 @@ void Simulation::forces_and_kick(double h) {
     }
   forces_cleared_ = false;
   if (bad) check_state();
+}
+
+void Simulation::part_wall_forces(int part) {
+  auto& shared = buffers_[part].walls;
+  if (walls_.empty()) return;
+  // Summed in a local copy: the parts' buffers may share cache lines.
+  std::vector<WallLoad> loads(walls_.size());
+  for (std::uint32_t i = partition_.first_index[part]; i < partition_.first_index[part + 1]; ++i)
+    wall_forces(i, loads.data());
+  std::copy(loads.begin(), loads.end(), shared.begin());
 }
 
 void Simulation::expire_far_walls() {
@@ -212,11 +244,12 @@ void Simulation::pair_forces(int part) {
   }
 }
 
-void Simulation::add_spills(int part) {
+void Simulation::add_spills(std::uint32_t lo, std::uint32_t hi) {
   const auto& pt = partition_;
-  const std::uint32_t lo = pt.first_index[part], hi = pt.first_index[part + 1];
   auto& s = store_;
-  for (int u = 0; u < part; ++u) {
+  // Part u spilled the shares of [first_index[u+1], spill_end[u]); a particle
+  // receives them in the order of u, whichever thread adds them.
+  for (std::size_t u = 0; u < pt.spill_end.size(); ++u) {
     const std::uint32_t base = pt.first_index[u + 1];
     const std::uint32_t from = std::max(lo, base), to = std::min(hi, pt.spill_end[u]);
     const auto& b = buffers_[u];

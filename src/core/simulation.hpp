@@ -124,8 +124,10 @@ class Simulation {
   // [first_pair[t], first_pair[t+1]), those whose lower index it owns (the
   // list is built in order of the lower index, neighbor_list.hpp). A pair's
   // other particle may belong to a later part: that share goes to the part's
-  // spill buffer over [first_index[t+1], spill_end[t]), added by its owner
-  // after the pair loop. No reduction over all particles, no write races.
+  // spill buffer over [first_index[t+1], spill_end[t]), added after the pair
+  // and wall loops of all parts (one barrier) by the thread that kicks the
+  // particle. No reduction over all particles, no write races. The split
+  // equalises an estimate of the pair and wall work (phase_one_costs).
   struct Partition {
     std::vector<std::uint32_t> first_index, spill_end;
     std::vector<std::size_t> first_pair;
@@ -150,7 +152,8 @@ class Simulation {
   bool needs_rebuild() const;
   void rebuild();
   void partition_pairs();
-  void expire_far_walls();  // clears the bits of walls whose epoch changed
+  std::vector<double> phase_one_costs() const;  // per particle, for partition_pairs
+  void expire_far_walls();                      // clears the bits of walls whose epoch changed
   // Forces at the current positions, then (h > 0) the closing half kick; throws
   // InstabilityError when a particle's state went wrong.
   void forces_and_kick(double h);
@@ -158,7 +161,8 @@ class Simulation {
   bool kick_and_drift(double h);
   void clear_own_forces(int part);
   void pair_forces(int part);
-  void add_spills(int part);
+  void part_wall_forces(int part);
+  void add_spills(std::uint32_t lo, std::uint32_t hi);  // into particles [lo, hi)
   void wall_forces(std::size_t i, WallLoad* loads);
   void kick(std::size_t i, double h);
   bool state_ok(std::size_t i) const;
