@@ -95,7 +95,10 @@ void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int thr
   }
   std::size_t total = 0;
   for (const auto& t : thread_pairs_) total += t.size();
-  out.resize(total);
+  // Sized only: HistoryCarrier::restore writes every history entry.
+  out.pairs.resize(total);
+  out.history.resize(total);
+  out.holds_state.resize(total);
   std::size_t k = 0;
   for (const auto& t : thread_pairs_)
     for (const auto& p : t) out.pairs[k++] = p;
@@ -116,17 +119,18 @@ void HistoryCarrier::save(const ParticleStore& store, const PairList& list) {
             [](const Entry& x, const Entry& y) { return x.key < y.key; });
 }
 
-void HistoryCarrier::restore(const ParticleStore& store, PairList& list) const {
-  if (saved_.empty()) return;
-  for (std::size_t p = 0; p < list.size(); ++p) {
+void HistoryCarrier::restore(const ParticleStore& store, PairList& list, int threads) const {
+  const auto count = static_cast<std::ptrdiff_t>(list.size());
+  // Every entry is written (saved history or none), each by one thread.
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::ptrdiff_t p = 0; p < count; ++p) {
     const auto [a, b] = list.pairs[p];
     const std::uint64_t key = pair_key(store.id[a], store.id[b]);
     auto it = std::lower_bound(saved_.begin(), saved_.end(), key,
                                [](const Entry& e, std::uint64_t k) { return e.key < k; });
-    if (it != saved_.end() && it->key == key) {
-      list.history[p] = it->state;
-      list.holds_state[p] = 1;
-    }
+    const bool found = it != saved_.end() && it->key == key;
+    list.history[p] = found ? it->state : models::Effects::States{};
+    list.holds_state[p] = found;
   }
 }
 

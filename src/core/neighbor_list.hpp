@@ -28,7 +28,8 @@ class NeighborGrid {
   // permutation: new index k holds old index order()[k].
   void sort(ParticleStore& store, double cell_size);
   // Lists all pairs with |xi − xj| < Ri + Rj + extra (cell_size of the last
-  // sort must be ≥ 2 R_max + extra). History is left for the caller.
+  // sort must be ≥ 2 R_max + extra). History and holds_state are only sized,
+  // their values left for the caller (HistoryCarrier::restore sets them all).
   void build_pairs(const ParticleStore& store, double extra, int threads, PairList& out);
   const std::vector<std::uint32_t>& order() const { return order_; }
 
@@ -48,7 +49,9 @@ class NeighborGrid {
 class HistoryCarrier {
  public:
   void save(const ParticleStore& store, const PairList& list);
-  void restore(const ParticleStore& store, PairList& list) const;
+  // Sets every entry of list's history and holds_state: the saved history of
+  // the same two ids, else none; `threads` share the lookups.
+  void restore(const ParticleStore& store, PairList& list, int threads = 1) const;
 
  private:
   struct Entry {

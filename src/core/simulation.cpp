@@ -135,7 +135,7 @@ void Simulation::rebuild() {
   slots_.swap(slots_next_);
   slot_count_.swap(slot_count_next_);
   grid_.build_pairs(store_, extra, config_.threads, list_);
-  carrier_.restore(store_, list_);
+  carrier_.restore(store_, list_, config_.threads);
   reference_ = store_.position;
   list_valid_ = true;
   partition_.valid = false;
