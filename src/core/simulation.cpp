@@ -152,15 +152,15 @@ void Simulation::kick(std::size_t i, double h) {
   // u = d/|d| and ω·u < 0, a change |d| > −ω·u only removes ω's component along u.
   // Multiplied through by |d| (no square root): ω·d < 0 and |d|² > −ω·d, then
   // ω −= (ω·d/|d|²) d.
+  // Without branches (whether the torque stops the spin varies from particle to
+  // particle and mispredicted): ω + f d with f = −ω·d/|d|² when it stops, else
+  // 1, which is ω + d, and ω itself when no CDT torque acts (d = 0).
   const Vec3 d = h * s.inv_inertia[i] * s.rolling_torque[i];
   const double dn2 = d.squaredNorm();  // 0 unless CDT acts
-  if (dn2 > 0.0) {
-    const double along = w.dot(d);  // |d| (ω·u)
-    if (along < 0.0 && dn2 > -along)
-      w -= (along / dn2) * d;
-    else
-      w += d;
-  }
+  const double along = w.dot(d);       // |d| (ω·u)
+  const bool stop = (along < 0.0) & (dn2 > -along);
+  const double f = stop ? -(along / dn2) : 1.0;  // stop implies dn2 > 0
+  w += f * d;
   // Type A: the summed magnitude acts against the current spin (physics.md §2 guard).
   const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
   if (m > 0.0) {
