@@ -26,17 +26,20 @@ std::uint32_t lower_index(const std::array<std::uint32_t, 2>& pair) {
 
 std::vector<double> Simulation::phase_one_costs() const {
   // Rough cost units per particle of the first phase, from the 1-thread profile:
-  // every listed pair's distance test 1, a touching pair's contact ~8 in all
-  // (holds_state: touching at the last step), the far-wall bits of a particle 1,
-  // a particle touching a wall (used slots) ~40 (exact query and contact forces).
-  constexpr double kPair = 1.0, kTouching = 7.0, kParticle = 1.0, kWallContact = 40.0;
+  // every listed pair's distance test 1, a touching pair's contact ~8 in all. Only
+  // from what a checkpoint restores (the list, the positions at its build), so a
+  // resumed run splits as the uninterrupted one did and sums in the same order.
+  constexpr double kPair = 1.0, kTouching = 7.0, kParticle = 1.0;
   std::vector<double> cost(store_.size(), kParticle);
   const auto& pairs = list_.pairs;
-  for (std::size_t p = 0; p < pairs.size(); ++p)
-    cost[lower_index(pairs[p])] += kPair + (list_.holds_state[p] ? kTouching : 0.0);
-  if (!walls_.empty())
-    for (std::size_t i = 0; i < cost.size(); ++i)
-      if (slot_count_[i] > 0) cost[i] += kWallContact;
+  const bool have_reference = reference_.size() == store_.size();
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto [a, b] = pairs[p];
+    const double touch = store_.radius[a] + store_.radius[b];
+    const bool touching =
+        have_reference && (reference_[a] - reference_[b]).squaredNorm() < touch * touch;
+    cost[lower_index(pairs[p])] += kPair + (touching ? kTouching : 0.0);
+  }
   return cost;
 }
 
@@ -56,7 +59,7 @@ void Simulation::partition_pairs() {
   pt.spill_end.assign(parts, n);
   pt.first_index[0] = 0;
   pt.first_pair[0] = 0;
-  // Equal estimated work per part (pairs and wall contacts, phase_one_costs):
+  // Equal estimated work per part (listed and touching pairs, phase_one_costs):
   // part t starts at the first particle where the running cost reaches t/parts.
   std::vector<double> cost;
   if (parts > 1 && sorted) cost = phase_one_costs();

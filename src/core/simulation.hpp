@@ -127,7 +127,7 @@ class Simulation {
   // spill buffer over [first_index[t+1], spill_end[t]), added after the pair
   // and wall loops of all parts (one barrier) by the thread that kicks the
   // particle. No reduction over all particles, no write races. The split
-  // equalises an estimate of the pair and wall work (phase_one_costs).
+  // equalises an estimate of the pair work (phase_one_costs).
   struct Partition {
     std::vector<std::uint32_t> first_index, spill_end;
     std::vector<std::size_t> first_pair;
