@@ -33,7 +33,8 @@ std::string table_row(const PointComparison& p, bool peer) {
   return row + "\n";
 }
 
-// Failing points counted by liquid-bridge regime, in the order of moisture.
+// Failing points counted by liquid-bridge regime (keyed by name; the report lists them in the
+// regimes' order of moisture).
 std::map<std::string, int> failing_by_regime(const Comparison& c) {
   std::map<std::string, int> count;
   for (const auto& p : c.points)
