@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 
@@ -65,6 +66,20 @@ void advance_frame_clock(const casefile::CaseSpec& spec, const core::Simulation&
     st.next_output += spec.output.every ? spec.output.every->value : spec.simulation.duration.value;
 }
 
+// Periodic checkpoints fall on multiples of output.checkpoint_every, so a resumed run (restored
+// at one of them) keeps the schedule with no state of its own. A killed run (SIGKILL, a lost
+// machine) resumes from the last one; the frame file drops the frames written after it.
+bool checkpoint_due(const casefile::CaseSpec& spec, const core::Simulation& sim,
+                    double& next_checkpoint) {
+  if (!spec.output.checkpoint_every) return false;
+  const double every = spec.output.checkpoint_every->value;
+  const double t = sim.time() + 0.5 * sim.dt();
+  if (next_checkpoint <= 0.0) next_checkpoint = (std::floor(t / every) + 1.0) * every;
+  if (t < next_checkpoint) return false;
+  next_checkpoint = (std::floor(t / every) + 1.0) * every;
+  return true;
+}
+
 bool settled(const casefile::CaseSpec& spec, const core::Simulation& sim) {
   const auto& s = spec.simulation.settle;
   if (!s || sim.time() < s->after.value || sim.particles().size() == 0) return false;
@@ -104,6 +119,7 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
   };
   const auto wall = [&] { return wall_before + own_wall(); };
   std::string status = "completed";
+  double next_checkpoint = 0.0;
   try {
     while (sim.time() < duration - 0.5 * sim.dt()) {
       if (!setup.fills->done()) setup.fills->insert_due(sim, sim.time(), spec);
@@ -112,6 +128,13 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
         out.frame(sim, st.frame);
         analyses.on_frame(sim.time(), sim.particles());
         advance_frame_clock(spec, sim, st);
+      }
+      if (checkpoint_due(spec, sim, next_checkpoint)) {
+        st.fill_progress = setup.fills->progress();
+        st.analysis_series = analyses.series();
+        RunState saved = st;
+        saved.wall_seconds = wall();
+        out.checkpoint(sim, saved);
       }
       progress.update(sim, duration);
       if (g_signal) break;
