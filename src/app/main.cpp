@@ -15,6 +15,8 @@ CLI::App* add_diagnose(CLI::App& cli, wetmix::validate::DiagnoseCommandOptions& 
   auto* cmd = cli.add_subcommand("diagnose", "find the physical effect a study's model lacks");
   cmd->add_option("study", o.study, "study.toml")->required();
   cmd->add_option("--jobs", o.diagnose.jobs, "parallel runs (default: all cores)");
+  cmd->add_option("--threads", o.diagnose.threads,
+                  "threads per run (default: the cores over the parallel runs)");
   cmd->add_option("--output", o.diagnose.output, "output directory (default: STUDY_DIR/diagnose)");
   cmd->add_option("--budget", o.diagnose.budget, "most runs to execute (default 2000)");
   cmd->add_option("--design-points", o.diagnose.design_points, "values per parameter (default 5)");
@@ -65,6 +67,8 @@ int main(int argc, char** argv) {
   auto* compare_cmd = cli.add_subcommand("compare", "compare a case with measurements (a study)");
   compare_cmd->add_option("study", compare.study, "study.toml")->required();
   compare_cmd->add_option("--jobs", compare.jobs, "parallel runs (default: all cores)");
+  compare_cmd->add_option("--threads", compare.threads,
+                          "threads per run (default: the cores over the parallel runs)");
   compare_cmd->add_option("--output", compare.output,
                           "output directory (default: STUDY_DIR/compare)");
 

@@ -168,6 +168,7 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
   if (!frame_written) {
     out.frame(sim, st.frame);
     ++st.frame;
+    st.last_frame_step = sim.step_count();  // a resume of this finished run adds no frame
   }
   nlohmann::json results = analyses.finish(sim.time(), sim.particles(), !frame_written);
   st.analysis_series = analyses.series();

@@ -101,8 +101,8 @@ void write_outputs(const Study& study, const CompareResult& r) {
 
 }  // namespace
 
-CompareResult compare(const Study& study, int jobs, const std::filesystem::path& output_dir) {
-  if (jobs <= 0) jobs = cores_for_this_rank();
+CompareResult compare(const Study& study, RunSlots slots, const std::filesystem::path& output_dir) {
+  if (slots.jobs <= 0) slots.jobs = cores_for_this_rank();
   CompareResult r;
   r.output_dir = output_dir.empty() ? study.dir / "compare" : output_dir;
   std::filesystem::create_directories(r.output_dir);
@@ -117,7 +117,7 @@ CompareResult compare(const Study& study, int jobs, const std::filesystem::path&
   const auto model =
       runs.add({}, study.replicates, case_reads_moisture(spec, models::effect_infos()));
   r.runs_total = runs.total();
-  r.runs_executed = runs.execute(jobs);
+  r.runs_executed = runs.execute(slots);
   r.comparison = collect(study, points, runs.values(model));
   if (regimes) attach_regimes(r.comparison, study, spec, *regimes);
   if (study.peer) attach_peer_values(r.comparison, *study.peer, study.peer_column);

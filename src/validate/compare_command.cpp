@@ -12,7 +12,7 @@ int compare_command(const CompareOptions& options) {
   return exit_code_of("compare", [&] {
     start_mpi_if_launched();
     const Study study = load_study(options.study);
-    const CompareResult r = compare(study, options.jobs, options.output);
+    const CompareResult r = compare(study, {options.jobs, options.threads}, options.output);
     if (!writes_outputs()) return 0;
     std::fprintf(stderr,
                  "compare: %zu points, %d failing, rmse %.6g, max relative error %.4f; %s\n",

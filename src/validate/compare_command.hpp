@@ -8,6 +8,7 @@ namespace wetmix::validate {
 struct CompareOptions {
   std::filesystem::path study;
   int jobs = 0;                  // 0 = all cores
+  int threads = 0;               // per run; 0 = the cores over the concurrent runs
   std::filesystem::path output;  // empty = STUDY_DIR/compare
 };
 

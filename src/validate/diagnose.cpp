@@ -150,12 +150,12 @@ CandidateResult fit_and_score(const std::vector<Candidate>& cands, std::size_t c
 }
 
 void execute_within_budget(DiagnosisRuns& runs, const Study& study, const DiagnoseOptions& o,
-                           int jobs, Diagnosis& d) {
+                           RunSlots slots, Diagnosis& d) {
   const int pending = runs.uncached();
   if (d.runs_executed + pending > o.budget)
     throw budget_error(study, d.runs_executed + pending, o.budget);
   d.runs_total = runs.total();
-  d.runs_executed += runs.execute(jobs);
+  d.runs_executed += runs.execute(slots);
 }
 
 std::vector<std::string> labels_of(const Study& s, const std::vector<MeasuredPoint>& pts) {
@@ -189,17 +189,17 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
   std::filesystem::create_directories(d.output_dir);
   DiagnosisRuns runs(run_study, d.measured, d.output_dir);
   Plan p = initial_plan(runs, study, candidates, case_reads_moisture(spec, effects), o);
-  const int jobs = o.jobs > 0 ? o.jobs : cores_for_this_rank();
+  const RunSlots slots{o.jobs > 0 ? o.jobs : cores_for_this_rank(), o.threads};
   std::fprintf(stderr, "diagnose: %zu candidates, %d runs (%d cached) on %s\n", candidates.size(),
                runs.total(), runs.total() - runs.uncached(), d.case_used.c_str());
-  execute_within_budget(runs, study, o, jobs, d);
+  execute_within_budget(runs, study, o, slots, d);
   std::vector<CandidateResult> fits(candidates.size());
   for (std::size_t c = 0; c < candidates.size(); ++c)
     fits[c] = fit_and_score(candidates, c, runs, p, d, o);
   for (int round = 0; round < o.refine_rounds; ++round) {
     const auto top = best_candidates(fits, static_cast<std::size_t>(o.refine_top));
     for (std::size_t c : top) refine_around(p, runs, candidates, c, u_of(fits[c]), o.replicates);
-    execute_within_budget(runs, study, o, jobs, d);
+    execute_within_budget(runs, study, o, slots, d);
     for (std::size_t c : top) fits[c] = fit_and_score(candidates, c, runs, p, d, o);
   }
   d.baseline.candidate.id = "baseline";

@@ -19,6 +19,7 @@ enum class Criterion { aic, bic };
 
 struct DiagnoseOptions {
   int jobs = 0;                  // parallel runs, 0 = all cores
+  int threads = 0;               // per run; 0 = the cores over the concurrent runs
   std::filesystem::path output;  // empty = STUDY_DIR/diagnose
   int budget = 2000;             // most runs to execute (cached runs are free)
   int design_points = 5;         // per fitted parameter, evenly over its range

@@ -71,10 +71,10 @@ int DiagnosisRuns::uncached() const {
   return n;
 }
 
-int DiagnosisRuns::execute(int jobs) {
+int DiagnosisRuns::execute(RunSlots slots) {
   int ran = 0;
   try {
-    ran = execute_runs(study_, runs_, wetmix_, jobs);
+    ran = execute_runs(study_, runs_, wetmix_, slots);
   } catch (const RunFailure& e) {
     // A parameter value the model cannot run (a grain thrown out of the domain on a frictionless
     // floor) makes that design point inadmissible, not the diagnosis impossible.

@@ -32,8 +32,8 @@ class DiagnosisRuns {
   std::size_t add(std::vector<std::string> overrides, int replicates, bool reads_moisture);
   int uncached() const;
   int total() const { return static_cast<int>(runs_.size()); }
-  // Runs what is not cached, `jobs` at a time; returns how many ran.
-  int execute(int jobs);
+  // Runs what is not cached, `slots.jobs` at a time; returns how many ran.
+  int execute(RunSlots slots);
   // The simulated spread at every measured point of evaluation E (after execute).
   std::vector<Spread> spreads(std::size_t e) const;
   // The observable of every seed at every measured point of evaluation E (after execute).

@@ -59,7 +59,8 @@ std::vector<PlannedRun> plan_runs(const Study& study, const std::vector<Measured
 }
 
 int execute_runs(const Study& study, std::vector<PlannedRun>& runs,
-                 const std::filesystem::path& wetmix, int jobs) {
+                 const std::filesystem::path& wetmix, RunSlots slots) {
+  const int jobs = slots.jobs;
   std::vector<Command> commands;
   std::vector<std::size_t> which;
   for (std::size_t r = 0; r < runs.size(); ++r) {
@@ -71,7 +72,7 @@ int execute_runs(const Study& study, std::vector<PlannedRun>& runs,
   // No rank starts a run before every rank has planned and cleared its folders: a run that
   // finished early would otherwise look cached to a rank still planning.
   mpi_barrier();
-  const int threads = threads_per_run(which.size(), jobs);
+  const int threads = slots.threads > 0 ? slots.threads : threads_per_run(which.size(), jobs);
   for (std::size_t r : which) {
     // Several runs share the cores: OpenMP threads that spin while they wait for each other
     // burn the time the other runs need (a two-thread mixer run among four jobs on 2 cores took
@@ -82,6 +83,7 @@ int execute_runs(const Study& study, std::vector<PlannedRun>& runs,
     for (const auto& o : runs[r].overrides) cmd.argv.insert(cmd.argv.end(), {"--set", o});
     cmd.argv.insert(cmd.argv.end(), {"--output", runs[r].dir.string(), "--threads",
                                      std::to_string(threads), "--quiet"});
+    if (std::filesystem::exists(runs[r].dir / "checkpoint.h5")) cmd.argv.push_back("--resume");
     commands.push_back(std::move(cmd));
   }
   std::string failures;

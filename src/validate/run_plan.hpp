@@ -11,6 +11,12 @@
 
 namespace wetmix::validate {
 
+// How many runs at once and how many threads each (0 = the cores over the concurrent runs).
+struct RunSlots {
+  int jobs = 0;
+  int threads = 0;
+};
+
 struct PlannedRun {
   std::size_t point = 0;  // index into the measured points
   int seed = 1;
@@ -32,11 +38,13 @@ std::vector<PlannedRun> plan_runs(const Study& study, const std::vector<Measured
                                   const std::filesystem::path& output_dir,
                                   const std::string& executable_hash);
 
-// Runs every run that is not cached, `jobs` at a time, each as
-// `wetmix run CASE --set ... --output DIR --threads T --quiet`. Returns how many ran. Throws
+// Runs every run that is not cached, `slots.jobs` at a time, each as
+// `wetmix run CASE --set ... --output DIR --threads T --quiet`, with `--resume` when the run's
+// folder holds a checkpoint of an earlier, interrupted attempt (the folder is the cache key, so
+// the checkpoint is of the same case, overrides and binary). Returns how many ran. Throws
 // RunFailure after all have ended when any failed.
 int execute_runs(const Study& study, std::vector<PlannedRun>& runs,
-                 const std::filesystem::path& wetmix, int jobs);
+                 const std::filesystem::path& wetmix, RunSlots slots);
 
 // "PATH=VALUE" with the shortest text that reads back as the same double.
 std::string number_override(const std::string& path, double value);

@@ -112,7 +112,7 @@ class HiddenEffectTest : public ::testing::TestWithParam<HiddenEffect> {
 TEST_P(HiddenEffectTest, DiagnoseNamesTheHiddenEffectAndTheErrorFalls) {
   const HiddenEffect& h = GetParam();
   const auto study = validate::load_study(dir / "study.toml");
-  const auto before = validate::compare(study, 2);
+  const auto before = validate::compare(study, {2});
   EXPECT_GT(before.comparison.failing_count(), 0) << "the baseline must fail";
 
   validate::DiagnoseOptions o;
@@ -141,7 +141,7 @@ TEST_P(HiddenEffectTest, DiagnoseNamesTheHiddenEffectAndTheErrorFalls) {
   EXPECT_EQ(json["verdict"]["winner"], h.winner);
   EXPECT_TRUE(fs::exists(d.output_dir / "residuals.png"));
 
-  const auto after = validate::compare(validate::load_study(dir / "study.diagnosed.toml"), 2);
+  const auto after = validate::compare(validate::load_study(dir / "study.diagnosed.toml"), {2});
   EXPECT_EQ(after.comparison.failing_count(), 0) << "the applied case must pass";
   const auto ledger = validate::read_ledger(dir / "ledger.csv");
   ASSERT_EQ(ledger.size(), 2u);

@@ -70,7 +70,7 @@ struct BounceStudy {
 TEST(ValidateCompare, BounceStudyPassesAndTheCacheReusesRuns) {
   BounceStudy b;
   const Study study = load_study(b.dir / "study.toml");
-  const CompareResult first = compare(study, 2);
+  const CompareResult first = compare(study, {2});
   EXPECT_EQ(first.runs_total, 8);
   EXPECT_EQ(first.runs_executed, 8);
   EXPECT_EQ(first.comparison.failing_count(), 0);
@@ -87,18 +87,40 @@ TEST(ValidateCompare, BounceStudyPassesAndTheCacheReusesRuns) {
   EXPECT_TRUE(is_png(b.dir / "error_history.png"));
 
   fs::remove(b.dir / "error_history.png");
-  const CompareResult second = compare(study, 2);
+  const CompareResult second = compare(study, {2});
   EXPECT_EQ(second.runs_executed, 0);  // unchanged study: every run from the cache
   EXPECT_DOUBLE_EQ(second.comparison.rmse, first.comparison.rmse);
   EXPECT_EQ(read_ledger(b.dir / "ledger.csv").size(), 2u);
   EXPECT_TRUE(is_png(b.dir / "error_history.png"));  // redrawn
 }
 
+// A run whose folder holds a checkpoint but no finished summary (a compare killed mid-run) is
+// resumed, not started again: the resumed process takes no step of its own (it was killed after
+// its last checkpoint), and the compare's result is the same.
+TEST(ValidateCompare, AnInterruptedRunIsResumedFromItsCheckpoint) {
+  BounceStudy b;
+  const Study study = load_study(b.dir / "study.toml");
+  const CompareResult first = compare(study, {2, 1});
+  fs::path cut;
+  for (const auto& entry : fs::directory_iterator(b.dir / "compare" / "runs")) cut = entry.path();
+  ASSERT_TRUE(fs::exists(cut / "checkpoint.h5"));
+  const auto before = nlohmann::json::parse(std::ifstream(cut / "summary.json"));
+  fs::remove(cut / "summary.json");
+
+  const CompareResult second = compare(study, {2, 1});
+  EXPECT_EQ(second.runs_executed, 1);
+  EXPECT_DOUBLE_EQ(second.comparison.rmse, first.comparison.rmse);
+  const auto after = nlohmann::json::parse(std::ifstream(cut / "summary.json"));
+  EXPECT_EQ(after["steps"], before["steps"]);
+  EXPECT_EQ(after["particle_steps_per_s"].get<double>(), 0.0);  // no step in the new process
+  EXPECT_EQ(after["status"], before["status"]);
+}
+
 TEST(ValidateCompare, WrongGravityFailsExactlyThePredictedPoints) {
   BounceStudy b;
-  compare(load_study(b.dir / "study.toml"), 2);
+  compare(load_study(b.dir / "study.toml"), {2});
   const Study wrong = b.with_fixed("\"simulation.gravity\" = [0.0, 0.0, -9.81]");
-  const CompareResult r = compare(wrong, 2);
+  const CompareResult r = compare(wrong, {2});
   EXPECT_EQ(r.runs_executed, r.runs_total);  // a parameter change reruns everything
   ASSERT_EQ(r.comparison.points.size(), 4u);
   int expected_failing = 0;

@@ -82,7 +82,7 @@ TEST(ValidateStudy, BadStudiesExitTwoWithOneLineNamingTheKey) {
     const std::string expected = expectation(entry.path());
     ASSERT_FALSE(expected.empty()) << entry.path() << " has no '# expect:' line";
     ::testing::internal::CaptureStderr();
-    const int code = compare_command({entry.path(), 1, out});
+    const int code = compare_command({entry.path(), 1, 0, out});
     const std::string err = ::testing::internal::GetCapturedStderr();
     EXPECT_EQ(code, 2) << entry.path();
     EXPECT_NE(err.find(expected), std::string::npos) << entry.path() << "\n" << err;
