@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "validate/atomic_file.hpp"
@@ -63,8 +64,11 @@ void run_gnuplot(const std::filesystem::path& script_file, const std::string& sc
   std::filesystem::path log = script_file;
   log += ".log";
   const int code = run_command({{"gnuplot", script_file.string()}, log});
-  if (code != 0 || !std::filesystem::exists(tmp))
+  if (code != 0 || !std::filesystem::exists(tmp)) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);  // gnuplot may leave an empty one behind
     throw std::runtime_error(fmt::format("gnuplot failed (exit {}), see {}", code, log.string()));
+  }
   std::filesystem::rename(tmp, output);
 }
 
@@ -106,13 +110,20 @@ void plot_error_history(const std::filesystem::path& file, const std::vector<Led
     text += fmt::format("{} {} {}\n", i + 1, rows[i].rmse, rows[i].failing);
   write_file_atomic(data, text);
   const std::string d = gnuplot_text(data.string());
+  // A compare whose runs all failed has no RMSE (NaN); gnuplot refuses a series with no
+  // defined point, so the RMSE series is drawn only when some row has one.
+  const bool any_rmse = std::any_of(rows.begin(), rows.end(),
+                                    [](const LedgerRow& r) { return std::isfinite(r.rmse); });
+  const std::string rmse_series =
+      any_rmse
+          ? fmt::format("{} using 1:2 with linespoints pt 7 lc rgb '#1f5fbf' title 'RMSE', ", d)
+          : std::string();
   const std::string plot = fmt::format(
       "set xlabel 'compare (ledger row)'\nset ylabel 'RMSE'\nset y2label 'failing points'\n"
       "set ytics nomirror\nset y2tics\nset y2range [0:*]\nset yrange [0:*]\nset grid\n"
       "set xtics 1\nset offsets 0.5, 0.5, 0, 0\n"
-      "plot {} using 1:2 with linespoints pt 7 lc rgb '#1f5fbf' title 'RMSE', \\\n"
-      " {} using 1:3 axes x1y2 with linespoints pt 5 lc rgb 'red' title 'failing points'\n",
-      d, d);
+      "plot {}{} using 1:3 axes x1y2 with linespoints pt 5 lc rgb 'red' title 'failing points'\n",
+      rmse_series, d);
   std::filesystem::path script = file;
   script.replace_extension(".gp");
   run_gnuplot(script, plot, file);

@@ -54,6 +54,22 @@ TEST(ValidateLedger, AppendAndReadBack) {
   fs::remove_all(dir);
 }
 
+// A compare whose runs all failed has RMSE NaN; its history still plots (the failing count).
+TEST(ValidateLedger, HistoryWithNoFiniteRmsePlotsTheFailingCount) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("wetmix_validate_ledger_nan_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  LedgerRow row{"2026-12-13T04:30:00Z", {"0123456789abcdef", "hertz_mindlin", ""}};
+  row.rmse = std::nan("");
+  row.failing = 3;
+  row.points = 3;
+  plot_error_history(dir / "error_history.png", {row});
+  EXPECT_TRUE(is_png(dir / "error_history.png"));
+  EXPECT_FALSE(fs::exists(dir / "error_history.png.tmp"));
+  fs::remove_all(dir);
+}
+
 TEST(ValidateLedger, IsoTime) {
   const std::string t = iso_time_now();
   ASSERT_EQ(t.size(), 20u);
