@@ -27,6 +27,10 @@ struct ParameterInfo {
   bool log_scale = false;              // diagnose searches this parameter in log space
   bool accepts_from_moisture = false;  // value may be the string "from_moisture"
   std::string description;
+  // The value scales as E*^stiffness_exponent between cases of different stiffness at equal
+  // forces (0: it carries unchanged); diagnose --apply uses it to carry a probe's fit to the
+  // study's case (docs/validation.md "Probe").
+  double stiffness_exponent = 0.0;
 };
 
 // A model-wide option from `[model.<effect>]`.

@@ -91,6 +91,9 @@ EffectInfo LinearCohesion::info() {
        "from_moisture: liquid-solid contact angle theta of the bridge (default: the materials')"},
       {"surface_tension", "N/m", 0.0728, 0.02, 0.08, 0.0728, 0.01, false, false,
        "from_moisture: surface tension gamma of the bridge (default: the materials')"}};
+  // F = k A with A ∝ δn (paper eq. 10) and, at an equal force, δn ∝ E*^(-2/3) (Hertz, paper
+  // eq. 1): the same cohesive force on a stiffer case needs k ∝ E*^(2/3).
+  i.parameters[0].stiffness_exponent = 2.0 / 3.0;
   // A constant k, or k following the moisture with the wetting fitted.
   i.diagnose_forms = {{"", {}, {"cohesion_energy_density"}, false},
                       {"from_moisture",

@@ -86,7 +86,9 @@ bool case_matches_form(const CaseSpec& spec, const models::CandidateForm& form) 
 // Search bounds: the physical range cut to the prior mean ± 3 s.d. (linear) or to a factor
 // 100 either side of it (log scale), widened to hold the case's own value.
 FitParameter fit_parameter(const models::ParameterInfo& p, double baseline) {
-  FitParameter f{p.key, p.unit, p.min, p.max, p.prior_mean, p.prior_sd, p.log_scale, baseline};
+  FitParameter f{p.key,       p.unit,       p.min,
+                 p.max,       p.prior_mean, p.prior_sd,
+                 p.log_scale, baseline,     p.stiffness_exponent};
   if (p.log_scale) {
     f.low = std::max({p.min, p.prior_mean / 100.0, p.max * 1e-12});
     f.high = std::min(p.max, p.prior_mean * 100.0);

@@ -23,6 +23,7 @@ struct FitParameter {
   double prior_mean = 0.0, prior_sd = 0.0;
   bool log_scale = false;
   double baseline = std::numeric_limits<double>::quiet_NaN();  // the case's value (controls)
+  double stiffness_exponent = 0.0;  // models::ParameterInfo::stiffness_exponent
 
   // The parameter at u in [0, 1] of its search range (log-uniform when log_scale).
   double at(double u) const;
