@@ -72,7 +72,7 @@ int DiagnosisRuns::uncached() const {
 }
 
 int DiagnosisRuns::execute(RunSlots slots) {
-  int ran = 0;
+  int ran = uncached();  // also when some fail: every uncached run was started
   try {
     ran = execute_runs(study_, runs_, wetmix_, slots);
   } catch (const RunFailure& e) {

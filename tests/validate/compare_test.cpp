@@ -16,7 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "validate/diagnose_runs.hpp"
 #include "validate/ledger.hpp"
+#include "validate/measurements.hpp"
 
 using namespace wetmix::validate;
 namespace fs = std::filesystem;
@@ -114,6 +116,24 @@ TEST(ValidateCompare, AnInterruptedRunIsResumedFromItsCheckpoint) {
   EXPECT_EQ(after["steps"], before["steps"]);
   EXPECT_EQ(after["particle_steps_per_s"].get<double>(), 0.0);  // no step in the new process
   EXPECT_EQ(after["status"], before["status"]);
+}
+
+// Runs that fail (here: a time step 1000x too large, the ball above the speed limit) count as
+// executed and read as missing; the others of the batch still run and read.
+TEST(ValidateDiagnosisRuns, FailedRunsCountAsExecutedAndReadAsMissing) {
+  BounceStudy b;
+  const Study study = load_study(b.dir / "study.toml");
+  std::vector<std::string> columns;
+  for (const auto& c : study.conditions) columns.push_back(c.column);
+  DiagnosisRuns runs(study, read_measurements(study.measurements, columns, study.value_column),
+                     b.dir / "runs");
+  const auto failing = runs.add({"simulation.timestep=1e-3"}, 1, true);
+  const auto fine = runs.add({}, 1, true);
+  EXPECT_EQ(runs.execute({2, 1}), runs.total());
+  for (const auto& point : runs.values(failing))
+    for (double v : point) EXPECT_TRUE(std::isnan(v));
+  for (const auto& point : runs.values(fine))
+    for (double v : point) EXPECT_TRUE(std::isfinite(v));
 }
 
 TEST(ValidateCompare, WrongGravityFailsExactlyThePredictedPoints) {
