@@ -1,5 +1,7 @@
-// A run stopped by SIGTERM writes a checkpoint; --resume continues it to the same
-// final state as an uninterrupted run (same thread count).
+// A run stopped by SIGTERM writes a checkpoint; one killed outright (SIGKILL: no handler, no
+// final checkpoint) has its last periodic one (output.checkpoint_every). Either way --resume
+// continues it to the same final state as an uninterrupted run (same thread count); the frames
+// written after the checkpoint are dropped and written again.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -13,79 +15,34 @@
 using namespace wetmix::testing;
 namespace fs = std::filesystem;
 
-TEST(Resume, SigtermThenResumeEqualsUninterrupted) {
-  const auto dir = scratch_dir("resume");
-  fs::create_directories(dir);
-  const std::string sets =
-      " --quiet --threads 1 --set simulation.duration=0.5 --set fill.sand.start=0.05 "
-      "--set output.every=0.05 --set render.enabled=false";
-  const auto c = (source_dir() / "cases/quickstart/case.toml").string();
-  ASSERT_EQ(
-      run_wetmix("run " + c + " --output '" + (dir / "full").string() + "'" + sets, dir).exit_code,
-      0);
+namespace {
 
-  // Interrupted: start in the background, SIGTERM once the first frames exist.
-  const std::string cmd = wetmix_exe().string() + " run " + c + " --output '" +
-                          (dir / "cut").string() + "'" + sets + " 2>/dev/null & echo $! > '" +
-                          (dir / "pid").string() + "'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  std::ifstream pid_file(dir / "pid");
-  pid_t pid = 0;
-  pid_file >> pid;
-  for (int k = 0; k < 200 && !fs::exists(dir / "cut" / "particles.xdmf"); ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ::kill(pid, SIGTERM);
-  for (int k = 0; k < 400 && ::kill(pid, 0) == 0; ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_TRUE(fs::exists(dir / "cut" / "checkpoint.h5"));
-  const auto r =
-      run_wetmix("run " + c + " --output '" + (dir / "cut").string() + "' --resume" + sets, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+const std::string kCase = (source_dir() / "cases/quickstart/case.toml").string();
 
-  const wetmix::io::FrameReader full(dir / "full"), cut(dir / "cut");
-  const auto a = full.read(full.frame_count() - 1), b = cut.read(cut.frame_count() - 1);
-  ASSERT_EQ(a.positions.size(), b.positions.size());
-  EXPECT_EQ(a.time, b.time);
-  for (std::size_t i = 0; i < a.positions.size(); ++i) {
-    ASSERT_EQ(a.positions[i], b.positions[i]) << "particle " << a.ids[i];
-    ASSERT_EQ(a.velocities[i], b.velocities[i]) << "particle " << a.ids[i];
-  }
+void sleep_ms(int ms) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
 }
 
-// A run killed outright (SIGKILL: no handler, no final checkpoint) resumes from its last
-// periodic checkpoint (output.checkpoint_every) to the same final state; the frames written
-// after that checkpoint are dropped and written again.
-TEST(Resume, SigkillAfterPeriodicCheckpointThenResumeEqualsUninterrupted) {
-  const auto dir = scratch_dir("resume_kill");
-  fs::create_directories(dir);
-  const std::string sets =
-      " --quiet --threads 1 --set simulation.duration=0.6 --set fill.sand.start=0.05 "
-      "--set output.every=0.05 --set output.checkpoint_every=0.1 --set render.enabled=false";
-  const auto c = (source_dir() / "cases/quickstart/case.toml").string();
-  ASSERT_EQ(
-      run_wetmix("run " + c + " --output '" + (dir / "full").string() + "'" + sets, dir).exit_code,
-      0);
-
-  const std::string cmd = wetmix_exe().string() + " run " + c + " --output '" +
+// Starts `wetmix run` into DIR/cut in the background, waits (up to MAX_WAIT_MS) for FILE in it
+// to exist, sends SIGNAL and waits for the process to end.
+void interrupted_run(const fs::path& dir, const std::string& sets, const char* file, int signal,
+                     int max_wait_ms) {
+  const std::string cmd = wetmix_exe().string() + " run " + kCase + " --output '" +
                           (dir / "cut").string() + "'" + sets + " 2>/dev/null & echo $! > '" +
                           (dir / "pid").string() + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  sleep_ms(300);
   std::ifstream pid_file(dir / "pid");
   pid_t pid = 0;
   pid_file >> pid;
-  for (int k = 0; k < 1200 && !fs::exists(dir / "cut" / "checkpoint.h5"); ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  ::kill(pid, SIGKILL);
-  for (int k = 0; k < 400 && ::kill(pid, 0) == 0; ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_TRUE(fs::exists(dir / "cut" / "checkpoint.h5"));
-  ASSERT_FALSE(fs::exists(dir / "cut" / "summary.json")) << "the run ended before the kill";
-  const auto r =
-      run_wetmix("run " + c + " --output '" + (dir / "cut").string() + "' --resume" + sets, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  for (int waited = 0; waited < max_wait_ms && !fs::exists(dir / "cut" / file); waited += 25)
+    sleep_ms(25);
+  ::kill(pid, signal);
+  for (int k = 0; k < 400 && ::kill(pid, 0) == 0; ++k) sleep_ms(50);
+}
 
+// The last frames of DIR/full and DIR/cut hold the same particles bit for bit.
+void expect_same_final_state(const fs::path& dir) {
   const wetmix::io::FrameReader full(dir / "full"), cut(dir / "cut");
   ASSERT_EQ(full.frame_count(), cut.frame_count());
   const auto a = full.read(full.frame_count() - 1), b = cut.read(cut.frame_count() - 1);
@@ -95,4 +52,38 @@ TEST(Resume, SigkillAfterPeriodicCheckpointThenResumeEqualsUninterrupted) {
     ASSERT_EQ(a.positions[i], b.positions[i]) << "particle " << a.ids[i];
     ASSERT_EQ(a.velocities[i], b.velocities[i]) << "particle " << a.ids[i];
   }
+}
+
+void run_full_then_interrupt_and_resume(const std::string& name, const std::string& sets,
+                                        const char* wait_for, int signal, int max_wait_ms) {
+  const auto dir = scratch_dir(name);
+  fs::create_directories(dir);
+  ASSERT_EQ(run_wetmix("run " + kCase + " --output '" + (dir / "full").string() + "'" + sets, dir)
+                .exit_code,
+            0);
+  interrupted_run(dir, sets, wait_for, signal, max_wait_ms);
+  ASSERT_TRUE(fs::exists(dir / "cut" / "checkpoint.h5"));
+  ASSERT_FALSE(fs::exists(dir / "cut" / "summary.json")) << "the run ended before the signal";
+  const auto r = run_wetmix(
+      "run " + kCase + " --output '" + (dir / "cut").string() + "' --resume" + sets, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  expect_same_final_state(dir);
+}
+
+}  // namespace
+
+TEST(Resume, SigtermThenResumeEqualsUninterrupted) {
+  run_full_then_interrupt_and_resume(
+      "resume",
+      " --quiet --threads 1 --set simulation.duration=0.5 --set fill.sand.start=0.05 "
+      "--set output.every=0.05 --set render.enabled=false",
+      "particles.xdmf", SIGTERM, 10000);
+}
+
+TEST(Resume, SigkillAfterPeriodicCheckpointThenResumeEqualsUninterrupted) {
+  run_full_then_interrupt_and_resume(
+      "resume_kill",
+      " --quiet --threads 1 --set simulation.duration=0.6 --set fill.sand.start=0.05 "
+      "--set output.every=0.05 --set output.checkpoint_every=0.1 --set render.enabled=false",
+      "checkpoint.h5", SIGKILL, 30000);
 }
