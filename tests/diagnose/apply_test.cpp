@@ -30,6 +30,13 @@ struct SandStudyCopy {
       fs::copy_file(src / f, dir / f);
   }
   ~SandStudyCopy() { fs::remove_all(dir); }
+  // A diagnosis of the study that ranked with its probe, as diagnose leaves it for --apply.
+  Diagnosis ranked_on_probe() const {
+    Diagnosis d;
+    d.study = load_study(dir / "study.toml");
+    d.case_used = dir / "probe.toml";
+    return d;
+  }
 };
 
 CandidateResult winner(const casefile::CaseSpec& spec, const std::string& id, double value) {
@@ -57,11 +64,8 @@ double sand_wall_e_star(double g_sand) {
 
 TEST(DiagnoseApply, ProbeCohesionIsCarriedWithTheStiffness) {
   SandStudyCopy copy;
-  Diagnosis d;
-  d.study = load_study(copy.dir / "study.toml");
-  d.case_used = copy.dir / "probe.toml";
-  const auto probe = casefile::load_case(d.case_used);
-  apply_diagnosis(d, winner(probe, "linear_cohesion@wall", 7.47e5));
+  Diagnosis d = copy.ranked_on_probe();
+  apply_diagnosis(d, winner(casefile::load_case(d.case_used), "linear_cohesion@wall", 7.47e5));
   const auto applied = casefile::load_case(copy.dir / "case.diagnosed.toml");
   const double expected = 7.47e5 * std::pow(sand_wall_e_star(1e8) / sand_wall_e_star(1e7), 2.0 / 3);
   EXPECT_NEAR(pair(applied, "sand-wall").cohesion_energy_density.value.joule_per_m3, expected,
@@ -72,11 +76,8 @@ TEST(DiagnoseApply, ProbeCohesionIsCarriedWithTheStiffness) {
 
 TEST(DiagnoseApply, DimensionlessParametersAndTheStudysOwnCaseCarryUnchanged) {
   SandStudyCopy copy;
-  Diagnosis d;
-  d.study = load_study(copy.dir / "study.toml");
-  d.case_used = copy.dir / "probe.toml";
-  const auto probe = casefile::load_case(d.case_used);
-  apply_diagnosis(d, winner(probe, "static_friction@wall", 0.41));
+  Diagnosis d = copy.ranked_on_probe();
+  apply_diagnosis(d, winner(casefile::load_case(d.case_used), "static_friction@wall", 0.41));
   auto applied = casefile::load_case(copy.dir / "case.diagnosed.toml");
   EXPECT_EQ(pair(applied, "sand-wall").static_friction.value, 0.41);
 
