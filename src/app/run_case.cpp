@@ -130,9 +130,9 @@ int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, R
         advance_frame_clock(spec, sim, st);
       }
       if (checkpoint_due(spec, sim, next_checkpoint)) {
-        st.fill_progress = setup.fills->progress();
-        st.analysis_series = analyses.series();
         RunState saved = st;
+        saved.fill_progress = setup.fills->progress();
+        saved.analysis_series = analyses.series();
         saved.wall_seconds = wall();
         out.checkpoint(sim, saved);
       }

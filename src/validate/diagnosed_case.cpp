@@ -58,13 +58,13 @@ std::vector<std::string> winner_overrides(const Diagnosis& d, const CandidateRes
       const auto& p = c.parameters[k];
       double value = w.estimates[k].value;
       if (from_probe && p.stiffness_exponent != 0.0) {
-        const double ratio = pair_e_star(*full, pair) / pair_e_star(*probe, pair);
-        const double factor = std::pow(ratio, p.stiffness_exponent);
+        const double e_case = pair_e_star(*full, pair), e_probe = pair_e_star(*probe, pair);
+        const double factor = std::pow(e_case / e_probe, p.stiffness_exponent);
         notes.push_back(fmt::format(
             "# {}.{}: the probe's {:.6g} {} times (E*_case / E*_probe)^{:.4g} = ({:.6g} / {:.6g} "
             "Pa)^{:.4g} = {:.6g}\n",
-            pair, p.key, value, p.unit, p.stiffness_exponent, pair_e_star(*full, pair),
-            pair_e_star(*probe, pair), p.stiffness_exponent, factor));
+            pair, p.key, value, p.unit, p.stiffness_exponent, e_case, e_probe, p.stiffness_exponent,
+            factor));
         value *= factor;
       }
       out.push_back(number_override("interactions." + pair + "." + p.key, value));
