@@ -55,6 +55,7 @@ RunSetup build_run(const casefile::CaseSpec& spec, int threads, bool add_particl
   if (spec.simulation.domain)
     cfg.domain =
         Eigen::AlignedBox3d(spec.simulation.domain->value.min, spec.simulation.domain->value.max);
+  cfg.remove_outside = spec.simulation.lost_particles.value == "remove";
   choose_time_step(spec, materials, table, *out.fills, cfg, out);
 
   out.sim = std::make_unique<core::Simulation>(materials, std::move(table), cfg);

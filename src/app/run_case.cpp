@@ -43,9 +43,12 @@ struct Progress {
     const double dt_wall = std::chrono::duration<double>(now - last).count();
     const double rate = (sim.step_count() - last_steps) / dt_wall;
     const double left = (duration - sim.time()) / sim.dt() / std::max(rate, 1e-9);
-    std::fprintf(stderr, "t = %.4f / %.4f s  %8.0f steps/s  %zu particles  %zu contacts  left %s\n",
-                 sim.time(), duration, rate, sim.particles().size(), sim.contact_count(),
-                 hms(left).c_str());
+    const std::string removed =
+        sim.removed_count() ? fmt::format(" ({} removed)", sim.removed_count()) : "";
+    std::fprintf(stderr,
+                 "t = %.4f / %.4f s  %8.0f steps/s  %zu particles%s  %zu contacts  left %s\n",
+                 sim.time(), duration, rate, sim.particles().size(), removed.c_str(),
+                 sim.contact_count(), hms(left).c_str());
     last = now;
     last_steps = sim.step_count();
   }
@@ -97,6 +100,11 @@ nlohmann::json summary_of(const core::Simulation& sim, const RunSetup& setup, co
   j["dt"] = sim.dt();
   j["rayleigh_time"] = setup.rayleigh_time;
   j["particles"] = sim.particles().size();
+  j["particles_removed"] = sim.removed_count();
+  nlohmann::json removed = nlohmann::json::object();
+  for (std::size_t m = 0; m < sim.materials().size(); ++m)
+    removed[sim.materials()[m].name] = sim.removed_by_material()[m];
+  j["particles_removed_by_material"] = removed;
   j["wall_time_s"] = wall;
   const double steps = static_cast<double>(sim.step_count() - st.steps_at_start);
   j["particle_steps_per_s"] = own_wall > 0 ? steps * sim.particles().size() / own_wall : 0.0;

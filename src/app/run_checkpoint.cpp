@@ -8,7 +8,9 @@ void save_run_checkpoint(const std::filesystem::path& path, const casefile::Case
                          core::Simulation& sim, const RunState& state) {
   io::RunState run;
   run.fingerprint = spec.fingerprint();
-  run.values["run_state"] = state.to_json().dump();
+  nlohmann::json j = state.to_json();
+  j["particles_removed_by_material"] = sim.removed_by_material();
+  run.values["run_state"] = j.dump();
   io::write_checkpoint(path, sim, run);
 }
 
@@ -17,7 +19,9 @@ void load_run_checkpoint(const std::filesystem::path& path, const casefile::Case
   io::RunState run;
   run.fingerprint = spec.fingerprint();
   io::load_checkpoint(path, sim, run);
-  state = RunState::from_json(nlohmann::json::parse(run.text("run_state")));
+  const nlohmann::json j = nlohmann::json::parse(run.text("run_state"));
+  state = RunState::from_json(j);
+  sim.set_removed(j.value("particles_removed_by_material", std::vector<std::uint64_t>{}));
 }
 
 }  // namespace wetmix::app

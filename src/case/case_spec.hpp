@@ -36,9 +36,10 @@ struct SimulationSpec {
   Sourced<double> rayleigh_fraction;        // fraction of the Rayleigh time step used by "auto"
   Sourced<Vec3> gravity;                    // m/s²
   Sourced<std::int64_t> seed;
-  Sourced<int> threads;                // 0 = all cores
-  Sourced<double> skin;                // m (neighbour list)
-  std::optional<Sourced<Box>> domain;  // particles leaving it end the run
+  Sourced<int> threads;  // 0 = all cores
+  Sourced<double> skin;  // m (neighbour list)
+  std::optional<Sourced<Box>> domain;
+  Sourced<std::string> lost_particles;  // leaving the domain: "fail" (end the run) or "remove"
   std::optional<SettleSpec> settle;
 };
 

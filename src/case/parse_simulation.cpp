@@ -76,6 +76,11 @@ void read_simulation(TableReader& root, CaseSpec& spec) {
     sim.take("skin");  // known; the default needs the particle sizes (cross_check)
   }
   s.domain = read_domain(sim);
+  // "fail" ends the run (a leak is usually a bug in the case); "remove" drops and counts them
+  // (EDEM's domain boundary, LIGGGHTS's `thermo_modify lost ignore`).
+  s.lost_particles = sim.text("lost_particles", "fail", {"fail", "remove"});
+  if (s.lost_particles.value == "remove" && !s.domain)
+    sim.fail("lost_particles", "\"remove\" needs simulation.domain (the box a particle leaves)");
   s.settle = read_settle(sim);
   sim.reject_unknown();
 }

@@ -30,7 +30,7 @@ std::uint32_t ParticleStore::add(const Vec3& x, double r, double density, std::i
 template <class T>
 static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order,
                     std::vector<T>& tmp) {
-  tmp.resize(a.size());
+  tmp.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
   a.swap(tmp);
 }

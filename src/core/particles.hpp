@@ -30,7 +30,8 @@ struct ParticleStore {
   std::uint32_t add(const Vec3& x, double radius, double density, std::int32_t material,
                     const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero());
 
-  // Reorders every array so that new index k holds old index order[k].
+  // Reorders every array so that new index k holds old index order[k]; an
+  // order shorter than size() drops the particles it does not name.
   void reorder(const std::vector<std::uint32_t>& order);
 
   void clear_forces();

@@ -16,6 +16,18 @@ Simulation::Simulation(std::vector<Material> materials, PairTable pairs, Simulat
     : materials_(std::move(materials)), pairs_(std::move(pairs)), config_(config) {
   if (config_.threads < 1) config_.threads = omp_get_max_threads();
   buffers_.resize(config_.threads);
+  removed_.assign(materials_.size(), 0);
+}
+
+std::uint64_t Simulation::removed_count() const {
+  std::uint64_t n = 0;
+  for (auto r : removed_) n += r;
+  return n;
+}
+
+void Simulation::set_removed(std::vector<std::uint64_t> removed) {
+  removed.resize(materials_.size(), 0);
+  removed_ = std::move(removed);
 }
 
 std::uint32_t Simulation::add_particle(const Vec3& x, double radius, int material, const Vec3& v,
@@ -101,7 +113,7 @@ void Simulation::step() {
   time_ += dt;
   ++steps_;
   for (auto& w : walls_) w->update(time_);
-  if (moved || !list_valid_ || reference_.size() != store_.size()) rebuild();
+  if (moved || outside_pending_ || !list_valid_ || reference_.size() != store_.size()) rebuild();
   forces_and_kick(0.5 * dt);
 }
 
@@ -121,19 +133,11 @@ bool Simulation::needs_rebuild() const {
 void Simulation::rebuild() {
   if (config_.skin <= 0.0) config_.skin = 0.6 * min_radius_;
   const double extra = config_.skin + pairs_.max_range();
+  // The history is saved by particle id, so it survives both the removal and the sort.
   carrier_.save(store_, list_);
+  if (outside_pending_) remove_outside();
   grid_.sort(store_, 2.0 * max_radius_ + extra);
-  // Wall-contact slots move with their particles (through the scratch arrays).
-  const auto& order = grid_.order();
-  slots_next_.resize(slots_.size());
-  slot_count_next_.resize(slot_count_.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    std::copy_n(slots_.begin() + order[k] * kWallSlots, kWallSlots,
-                slots_next_.begin() + k * kWallSlots);
-    slot_count_next_[k] = slot_count_[order[k]];
-  }
-  slots_.swap(slots_next_);
-  slot_count_.swap(slot_count_next_);
+  move_wall_slots(grid_.order());
   grid_.build_pairs(store_, extra, config_.threads, list_);
   carrier_.restore(store_, list_, config_.threads);
   reference_ = store_.position;
@@ -142,6 +146,34 @@ void Simulation::rebuild() {
   spheres_valid_ = false;
   for (auto& w : walls_) w->reset_particles(store_.size(), config_.skin);
   ++rebuilds_;
+}
+
+void Simulation::move_wall_slots(const std::vector<std::uint32_t>& order) {
+  slots_next_.resize(order.size() * kWallSlots);
+  slot_count_next_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    std::copy_n(slots_.begin() + order[k] * kWallSlots, kWallSlots,
+                slots_next_.begin() + k * kWallSlots);
+    slot_count_next_[k] = slot_count_[order[k]];
+  }
+  slots_.swap(slots_next_);
+  slot_count_.swap(slot_count_next_);
+}
+
+void Simulation::remove_outside() {
+  outside_pending_ = false;
+  std::vector<std::uint32_t> keep;
+  keep.reserve(store_.size());
+  for (std::uint32_t i = 0; i < store_.size(); ++i) {
+    if (config_.domain->contains(store_.position[i]))
+      keep.push_back(i);
+    else
+      ++removed_[store_.material[i]];
+  }
+  if (keep.size() == store_.size()) return;
+  store_.reorder(keep);
+  move_wall_slots(keep);
+  far_walls_.clear();  // per index; the next force pass starts them afresh
 }
 
 void Simulation::kick(std::size_t i, double h) {
@@ -177,10 +209,11 @@ bool Simulation::kick_and_drift(double h) {
   const double half = 0.5 * config_.skin;
   const double limit = half * half;
   const bool compare = reference_.size() == n;
+  const bool watch_domain = config_.remove_outside && config_.domain.has_value();
   auto& s = store_;
   spheres_.resize(n);  // allocates only when particles were added
-  int moved = 0;
-#pragma omp parallel for num_threads(config_.threads) reduction(| : moved) schedule(static)
+  int moved = 0, outside = 0;
+#pragma omp parallel for num_threads(config_.threads) reduction(| : moved, outside) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     kick(i, h);
     const Vec3 x = s.position[i] + dt * s.velocity[i];
@@ -193,7 +226,9 @@ bool Simulation::kick_and_drift(double h) {
     s.rolling_torque[i].setZero();
     s.rolling_resistance[i] = 0.0;
     if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
+    if (watch_domain) outside |= !config_.domain->contains(x);
   }
+  outside_pending_ = outside != 0;
   spheres_valid_ = true;
   forces_cleared_ = true;
   return moved != 0;
@@ -204,7 +239,7 @@ bool Simulation::state_ok(std::size_t i) const {
   const double vmax2 = config_.max_speed * config_.max_speed;
   return s.position[i].allFinite() && s.velocity[i].allFinite() && s.omega[i].allFinite() &&
          s.velocity[i].squaredNorm() <= vmax2 &&
-         (!config_.domain || config_.domain->contains(s.position[i]));
+         (!config_.domain || config_.remove_outside || config_.domain->contains(s.position[i]));
 }
 
 void Simulation::check_state() const {
@@ -219,7 +254,7 @@ void Simulation::check_state() const {
                       "stiffness, or particles filled overlapping)",
                       s.id[i], time_, finite ? "speed above the limit" : "non-finite state"),
           s.id[i], time_);
-    if (config_.domain && !config_.domain->contains(s.position[i]))
+    if (config_.domain && !config_.remove_outside && !config_.domain->contains(s.position[i]))
       throw InstabilityError(
           fmt::format("particle {} at t = {:.6g} s left the domain at ({:.4g}, {:.4g}, {:.4g}) "
                       "(likely cause: it passed through a wall — time step too large or wall open)",

@@ -21,8 +21,12 @@ struct SimulationConfig {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
   double skin = 0.0;  // Verlet skin (m); 0 picks 0.3 × smallest diameter at the first build
   int threads = 1;
-  std::optional<Eigen::AlignedBox3d> domain;  // leaving it stops the run
-  double max_speed = 200.0;                   // m/s; faster means the run went unstable
+  std::optional<Eigen::AlignedBox3d> domain;
+  // What a particle that leaves the domain does: stop the run (InstabilityError),
+  // or be removed at the next step and counted (EDEM's domain boundary,
+  // LIGGGHTS's `thermo_modify lost ignore`).
+  bool remove_outside = false;
+  double max_speed = 200.0;  // m/s; faster means the run went unstable
 };
 
 // A failed run: names the particle, the time and the likely cause.
@@ -76,6 +80,10 @@ class Simulation {
   const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
 
   double kinetic_energy() const;  // translational + rotational
+  // Particles removed for leaving the domain (remove_outside), per material.
+  const std::vector<std::uint64_t>& removed_by_material() const { return removed_; }
+  std::uint64_t removed_count() const;
+  void set_removed(std::vector<std::uint64_t> removed);  // from a checkpoint
   // Current particle-step throughput bookkeeping lives in the app.
 
   // State needed to resume bit-identically (io/checkpoint writes and reads it).
@@ -118,6 +126,8 @@ class Simulation {
   std::vector<std::uint64_t> wall_epochs_;
   bool list_valid_ = false;
   bool forces_ready_ = false;
+  bool outside_pending_ = false;        // the drift moved a particle out (remove_outside)
+  std::vector<std::uint64_t> removed_;  // per material
 
   // The work of one step split into `threads` parts: part t owns the particle
   // indices [first_index[t], first_index[t+1]) and the pairs
@@ -151,6 +161,10 @@ class Simulation {
   void refresh_spheres();
   bool needs_rebuild() const;
   void rebuild();
+  void remove_outside();  // drops the particles outside the domain; counts them
+  // Moves the wall slots with their particles: new index k takes old order[k]
+  // (order may be shorter than the particle count: the rest are dropped).
+  void move_wall_slots(const std::vector<std::uint32_t>& order);
   void partition_pairs();
   std::vector<double> phase_one_costs() const;  // per particle, for partition_pairs
   void expire_far_walls();                      // clears the bits of walls whose epoch changed

@@ -87,3 +87,56 @@ TEST(Resume, SigkillAfterPeriodicCheckpointThenResumeEqualsUninterrupted) {
       "--set output.every=0.05 --set output.checkpoint_every=0.1 --set render.enabled=false",
       "checkpoint.h5", SIGKILL, 30000);
 }
+
+// lost_particles = "remove": the ball thrown out of the domain is dropped and counted in
+// summary.json, and the count lives in the checkpoint (a resume of the finished run, which
+// starts from its final checkpoint, reports it again).
+TEST(Resume, RemovedParticlesAreCountedAndTheCountSurvivesAResume) {
+  const auto dir = scratch_dir("lost");
+  fs::create_directories(dir);
+  const fs::path case_file = dir / "case.toml";
+  std::ofstream(case_file) << R"(name = "thrown_out"
+[simulation]
+duration = 0.02
+timestep = 1.0e-6
+gravity = [0.0, 0.0, 0.0]
+threads = 1
+domain = [[-0.05, -0.05, -0.05], [0.05, 0.05, 0.05]]
+lost_particles = "remove"
+[[materials]]
+name = "ball"
+density = 2500.0
+shear_modulus = 1.0e8
+poisson_ratio = 0.25
+[[interactions]]
+materials = ["ball", "ball"]
+restitution = 0.5
+static_friction = 0.3
+[[particles]]
+material = "ball"
+diameter = 0.01
+position = [0.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+[[particles]]
+material = "ball"
+diameter = 0.01
+position = [0.03, 0.0, 0.0]
+velocity = [5.0, 0.0, 0.0]
+[output]
+every = 0.01
+)";
+  const std::string run =
+      "run '" + case_file.string() + "' --quiet --output '" + (dir / "out").string() + "'";
+  auto r = run_wetmix(run, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  auto s = read_json(dir / "out" / "summary.json");
+  EXPECT_EQ(s["status"], "completed");
+  EXPECT_EQ(s["particles"], 1);  // 0.02 m at 5 m/s: out after 4 ms
+  EXPECT_EQ(s["particles_removed"], 1);
+  EXPECT_EQ(s["particles_removed_by_material"]["ball"], 1);
+  r = run_wetmix(run + " --resume", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  s = read_json(dir / "out" / "summary.json");
+  EXPECT_EQ(s["particles"], 1);
+  EXPECT_EQ(s["particles_removed"], 1);
+}
