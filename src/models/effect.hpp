@@ -15,6 +15,8 @@
 
 namespace wetmix::models {
 
+struct PairInputs;
+
 // A per-pair parameter read from an `[[interactions]]` entry.
 struct ParameterInfo {
   std::string key;   // interaction key, e.g. "rolling_friction"
@@ -31,6 +33,11 @@ struct ParameterInfo {
   // forces (0: it carries unchanged); diagnose --apply uses it to carry a probe's fit to the
   // study's case (docs/validation.md "Probe").
   double stiffness_exponent = 0.0;
+  // The parameter's natural value for one pair of the case, or NaN when it has none (for the
+  // cohesion energy density: the k whose force holds the lighter grain's weight). diagnose
+  // centres a log-scale search on it (geometric mean over a scope's pairs) instead of
+  // prior_mean, so the search follows the case's stiffness and grain size.
+  std::function<double(const PairInputs&)> natural_scale = {};
 };
 
 // A model-wide option from `[model.<effect>]`.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "models/liquid_bridge.hpp"
@@ -50,6 +51,24 @@ double reference_load(const PairInputs& in, double bridge_force) {
   return std::min(grain_weight(in.a), grain_weight(in.b));
 }
 
+// The weight-balance (Bond number 1) cohesion energy density of a pair: F = k A (paper eq. 10)
+// equal to the lighter grain's weight W at the Hertz overlap that W alone causes,
+// δ_W = (3 W / (4 E* sqrt(R*)))^(2/3) (paper eq. 1 inverted, E* by eq. 3, R* by eq. 4; R* = R_p
+// at walls): k_W = W / (area_factor R* δ_W). NaN for a pair with no grain or no stiffness.
+double weight_balance_cohesion(const PairInputs& in) {
+  const double weight = std::min(grain_weight(in.a), grain_weight(in.b));
+  if (!std::isfinite(weight) || !(in.a.shear_modulus > 0.0) || !(in.b.shear_modulus > 0.0))
+    return std::numeric_limits<double>::quiet_NaN();
+  const auto radius = [](const MaterialProps& m) {
+    return m.is_wall ? std::numeric_limits<double>::infinity() : m.nominal_radius;
+  };
+  const double r_eff = moisture::effective_radius(radius(in.a), radius(in.b));
+  const double overlap =
+      moisture::hertz_overlap_under_load(weight, effective_young_modulus(in.a, in.b), r_eff);
+  return weight /
+         (cohesion_area_factor(in.option("area", "hertz"), in.wall_pair()) * r_eff * overlap);
+}
+
 }  // namespace
 
 void derive_cohesion_from_moisture(const PairInputs& in, LinearCohesion::Params& p) try {
@@ -94,6 +113,7 @@ EffectInfo LinearCohesion::info() {
   // F = k A with A ∝ δn (paper eq. 10) and, at an equal force, δn ∝ E*^(-2/3) (Hertz, paper
   // eq. 1): the same cohesive force on a stiffer case needs k ∝ E*^(2/3).
   i.parameters[0].stiffness_exponent = 2.0 / 3.0;
+  i.parameters[0].natural_scale = weight_balance_cohesion;
   // A constant k, or k following the moisture with the wetting fitted.
   i.diagnose_forms = {{"", {}, {"cohesion_energy_density"}, false},
                       {"from_moisture",

@@ -83,15 +83,69 @@ bool case_matches_form(const CaseSpec& spec, const models::CandidateForm& form) 
   return false;
 }
 
+// The nominal radius of each material's grains (0 for wall-only materials): the mean size of
+// its fills' distributions and explicit particles (the app averages the drawn sizes instead).
+std::vector<double> nominal_radii(const CaseSpec& spec) {
+  std::vector<double> sum(spec.materials.size(), 0.0), count(spec.materials.size(), 0.0);
+  for (const auto& f : spec.fills) {
+    const auto& d = f.size.value;
+    const double mean = d.type == casefile::DistributionType::fixed    ? d.diameter
+                        : d.type == casefile::DistributionType::normal ? d.mean
+                                                                       : 0.5 * (d.min + d.max);
+    sum[f.material_index] += 0.5 * mean, count[f.material_index] += 1;
+  }
+  for (const auto& p : spec.particles)
+    sum[p.material_index] += 0.5 * p.diameter, count[p.material_index] += 1;
+  for (std::size_t k = 0; k < sum.size(); ++k) sum[k] = count[k] > 0 ? sum[k] / count[k] : 0.0;
+  return sum;
+}
+
+// What an effect's natural_scale reads of one pair: the two materials and the effect's options.
+models::PairInputs pair_inputs(const CaseSpec& spec, const InteractionSpec& i,
+                               const std::string& effect) {
+  const std::vector<double> radii = nominal_radii(spec);
+  const auto props = [&](const std::string& name) {
+    const int k = spec.material_index(name);
+    models::MaterialProps m;
+    m.density = spec.materials[k].density.value;
+    m.shear_modulus = spec.materials[k].shear_modulus.value;
+    m.poisson_ratio = spec.materials[k].poisson_ratio.value;
+    m.nominal_radius = radii[k];
+    m.is_wall = radii[k] == 0.0;
+    return m;
+  };
+  models::PairInputs in{props(i.materials.value[0]), props(i.materials.value[1])};
+  if (const auto it = spec.model.options.find(effect); it != spec.model.options.end())
+    for (const auto& [key, v] : it->second.values)
+      in.options[key] =
+          v.kind == casefile::Value::Kind::string ? v.text : casefile::to_toml_text(v);
+  return in;
+}
+
+// The geometric mean of P's natural scale over the pairs (NaN when any pair has none).
+double natural_scale(const models::ParameterInfo& p, const CaseSpec& spec,
+                     const std::string& effect, const std::vector<const InteractionSpec*>& pairs) {
+  if (!p.natural_scale || pairs.empty()) return std::nan("");
+  double log_sum = 0.0;
+  for (const auto* i : pairs) {
+    const double v = p.natural_scale(pair_inputs(spec, *i, effect));
+    if (!(v > 0.0) || !std::isfinite(v)) return std::nan("");
+    log_sum += std::log(v);
+  }
+  return std::exp(log_sum / static_cast<double>(pairs.size()));
+}
+
 // Search bounds: the physical range cut to the prior mean ± 3 s.d. (linear) or to a factor
-// 100 either side of it (log scale), widened to hold the case's own value.
-FitParameter fit_parameter(const models::ParameterInfo& p, double baseline) {
+// 100 either side of it (log scale; centred on the pairs' natural scale when the parameter
+// declares one), widened to hold the case's own value.
+FitParameter fit_parameter(const models::ParameterInfo& p, double baseline, double scale) {
   FitParameter f{p.key,       p.unit,       p.min,
                  p.max,       p.prior_mean, p.prior_sd,
                  p.log_scale, baseline,     p.stiffness_exponent};
+  if (p.log_scale && std::isfinite(scale)) f.prior_mean = scale, f.prior_from_case = true;
   if (p.log_scale) {
-    f.low = std::max({p.min, p.prior_mean / 100.0, p.max * 1e-12});
-    f.high = std::min(p.max, p.prior_mean * 100.0);
+    f.low = std::max({p.min, f.prior_mean / 100.0, p.max * 1e-12});
+    f.high = std::min(p.max, f.prior_mean * 100.0);
   } else {
     f.low = std::max(p.min, p.prior_mean - 3.0 * p.prior_sd);
     f.high = std::min(p.max, p.prior_mean + 3.0 * p.prior_sd);
@@ -138,7 +192,8 @@ Candidate make_candidate(const CaseSpec& spec, const models::EffectInfo& e,
     for (const auto* i : pairs)
       if (const double v = interaction_number(*i, key); std::isfinite(v)) sum += v, ++n;
     const double baseline = c.control && n > 0 ? sum / n : std::nan("");
-    c.parameters.push_back(fit_parameter(parameter_info(e, key), baseline));
+    const models::ParameterInfo& info = parameter_info(e, key);
+    c.parameters.push_back(fit_parameter(info, baseline, natural_scale(info, spec, e.name, pairs)));
   }
   return c;
 }

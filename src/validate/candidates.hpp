@@ -24,6 +24,9 @@ struct FitParameter {
   bool log_scale = false;
   double baseline = std::numeric_limits<double>::quiet_NaN();  // the case's value (controls)
   double stiffness_exponent = 0.0;  // models::ParameterInfo::stiffness_exponent
+  // prior_mean is the pairs' natural scale (models::ParameterInfo::natural_scale), not the
+  // effect's fixed prior.
+  bool prior_from_case = false;
 
   // The parameter at u in [0, 1] of its search range (log-uniform when log_scale).
   double at(double u) const;

@@ -34,6 +34,8 @@ json estimates_json(const CandidateResult& r) {
                    {"interval95", {e.low95, e.high95}},
                    {"reaches_bound", e.open_low || e.open_high},
                    {"search_range", {e.parameter.low, e.parameter.high}},
+                   {"search_centre", e.parameter.prior_mean},
+                   {"search_centre_from_case", e.parameter.prior_from_case},
                    {"log_scale", e.parameter.log_scale},
                    {"case_value", std::isfinite(e.parameter.baseline) ? json(e.parameter.baseline)
                                                                       : json(nullptr)}});

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "case/input_error.hpp"
 #include "models/registry.hpp"
@@ -97,6 +98,37 @@ TEST(Candidates, LogScaleParametersSpanTheirRangeGeometrically) {
   EXPECT_DOUBLE_EQ(p.at(0.5), 1e5);
   p.log_scale = false, p.low = 0.0, p.high = 0.4;
   EXPECT_DOUBLE_EQ(p.at(0.25), 0.1);
+}
+
+// The cohesion energy density is searched a factor 100 either side of the k whose force holds
+// a grain's weight at the overlap the weight causes (Bond number 1), worked here by hand for the
+// pebble heap's Table 5 materials: the search follows the case's stiffness (a 1 MPa probe and
+// the 8 GPa pebble need k 10^2.6 apart) instead of one fixed prior.
+TEST(Candidates, CohesionIsSearchedAroundTheWeightBalanceOfTheCasesGrains) {
+  const auto spec = casefile::load_case(std::filesystem::path(WETMIX_SOURCE_DIR) /
+                                        "cases/repose_pebble/case.toml");
+  const auto all = enumerate_candidates(spec, models::effect_infos());
+  const double pi = 3.14159265358979323846, r = 0.006, rho = 2680.0;
+  const double weight = rho * 4.0 / 3.0 * pi * r * r * r * 9.81;
+  const auto young = [](double g, double nu) { return 2.0 * g * (1.0 + nu); };
+  const double ep = young(8e9, 0.35), ew = young(1e10, 0.30);
+  const auto k_weight = [&](double e_star, double r_eff) {  // F = k π R* δ (paper eq. 10)
+    const double overlap = std::pow(3.0 * weight / (4.0 * e_star * std::sqrt(r_eff)), 2.0 / 3.0);
+    return weight / (pi * r_eff * overlap);
+  };
+  const double pp = k_weight(ep / (2.0 * (1.0 - 0.35 * 0.35)), r / 2.0);
+  const double pw = k_weight(1.0 / ((1.0 - 0.35 * 0.35) / ep + (1.0 - 0.09) / ew), r);
+  EXPECT_NEAR(pp, 2.84e7, 0.01e7);  // docs/validation.md §7 (c)
+  for (const auto& [id, k] :
+       {std::pair{"linear_cohesion@particle", pp}, {"linear_cohesion@wall", pw}}) {
+    const Candidate* c = find(all, id);
+    ASSERT_NE(c, nullptr) << id;
+    const FitParameter& p = c->parameters.front();
+    EXPECT_TRUE(p.prior_from_case) << id;
+    EXPECT_NEAR(p.prior_mean / k, 1.0, 1e-9) << id;
+    EXPECT_NEAR(p.low / k, 0.01, 1e-9) << id;
+    EXPECT_DOUBLE_EQ(p.high, std::min(1e8, 100.0 * k)) << id;  // the physical range's top
+  }
 }
 
 // --candidates: by id, by effect (all its scopes and forms), by a control's parameter; in the
