@@ -104,33 +104,37 @@ void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int thr
     for (const auto& p : t) out.pairs[k++] = p;
 }
 
-static std::uint64_t pair_key(std::uint32_t id_a, std::uint32_t id_b) {
-  return (static_cast<std::uint64_t>(id_a) << 32) | id_b;
-}
-
 void HistoryCarrier::save(const ParticleStore& store, const PairList& list) {
-  saved_.clear();
+  std::uint32_t ids = 0;
+  for (std::size_t p = 0; p < list.size(); ++p)
+    if (list.holds_state[p]) ids = std::max(ids, store.id[list.pairs[p][0]] + 1);
+  row_start_.assign(ids + 1, 0);
+  for (std::size_t p = 0; p < list.size(); ++p)
+    if (list.holds_state[p]) ++row_start_[store.id[list.pairs[p][0]] + 1];
+  for (std::uint32_t r = 0; r < ids; ++r) row_start_[r + 1] += row_start_[r];
+  saved_.resize(row_start_[ids]);
+  std::vector<std::uint32_t> fill(row_start_.begin(), row_start_.end() - 1);
   for (std::size_t p = 0; p < list.size(); ++p) {
     if (!list.holds_state[p]) continue;
-    const auto [a, b] = list.pairs[p];
-    saved_.push_back({pair_key(store.id[a], store.id[b]), list.history[p]});
+    const auto [a, b] = list.pairs[p];  // id[a] < id[b] (build_pairs)
+    saved_[fill[store.id[a]]++] = {store.id[b], list.history[p]};
   }
-  std::sort(saved_.begin(), saved_.end(),
-            [](const Entry& x, const Entry& y) { return x.key < y.key; });
 }
 
 void HistoryCarrier::restore(const ParticleStore& store, PairList& list, int threads) const {
   const auto count = static_cast<std::ptrdiff_t>(list.size());
+  const std::uint32_t rows = row_start_.empty() ? 0 : row_start_.size() - 1;
   // Every entry is written (saved history or none), each by one thread.
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::ptrdiff_t p = 0; p < count; ++p) {
     const auto [a, b] = list.pairs[p];
-    const std::uint64_t key = pair_key(store.id[a], store.id[b]);
-    auto it = std::lower_bound(saved_.begin(), saved_.end(), key,
-                               [](const Entry& e, std::uint64_t k) { return e.key < k; });
-    const bool found = it != saved_.end() && it->key == key;
-    list.history[p] = found ? it->state : models::Effects::States{};
-    list.holds_state[p] = found;
+    const std::uint32_t lower = store.id[a], upper = store.id[b];
+    const Entry* found = nullptr;
+    if (lower < rows)
+      for (std::uint32_t e = row_start_[lower]; e < row_start_[lower + 1] && !found; ++e)
+        if (saved_[e].upper_id == upper) found = &saved_[e];
+    list.history[p] = found ? found->state : models::Effects::States{};
+    list.holds_state[p] = found != nullptr;
   }
 }
 

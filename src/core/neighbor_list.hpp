@@ -45,7 +45,10 @@ class NeighborGrid {
   std::int64_t cell_index(const Vec3& x) const;
 };
 
-// Carries contact history across a rebuild, keyed by the particles' ids.
+// Carries contact history across a rebuild, keyed by the particles' ids: the
+// saved contacts are grouped by the pair's lower id (compressed rows, built by
+// a counting pass), so a lookup scans the few contacts of one particle instead
+// of searching all of them.
 class HistoryCarrier {
  public:
   void save(const ParticleStore& store, const PairList& list);
@@ -55,9 +58,10 @@ class HistoryCarrier {
 
  private:
   struct Entry {
-    std::uint64_t key;
+    std::uint32_t upper_id;
     models::Effects::States state;
   };
+  std::vector<std::uint32_t> row_start_;  // per lower id, its first entry; size ids + 1
   std::vector<Entry> saved_;
 };
 
