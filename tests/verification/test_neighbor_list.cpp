@@ -1,0 +1,109 @@
+// The Verlet list against brute force: every pair closer than R_i + R_j + extra is listed exactly
+// once, oriented lower id first, and no other pair is; for a bidisperse cloud like the mixer's
+// (5 mm sand, 12 mm pebbles), clustered and with a stray grain far away (the grid's cell count is
+// bounded), on one and two threads. The history carrier hands each pair's state to the same two
+// ids after the particles are reordered.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "core/neighbor_list.hpp"
+
+using namespace wetmix;
+using core::Vec3;
+
+namespace {
+
+core::ParticleStore bidisperse_cloud(unsigned seed, bool stray) {
+  core::ParticleStore s;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 3000; ++k) {
+    const double r = u(rng) < 0.1 ? 0.006 : 0.0025;
+    // Denser near the origin: cells of very different occupancy.
+    const double scale = u(rng) < 0.5 ? 0.05 : 0.15;
+    s.add(Vec3(scale * u(rng), scale * u(rng), 0.1 * u(rng)), r, 2500.0, r > 0.003 ? 1 : 0);
+  }
+  if (stray) s.add(Vec3(40.0, -25.0, 3.0), 0.0025, 2500.0, 0);
+  return s;
+}
+
+using IdPair = std::pair<std::uint32_t, std::uint32_t>;
+
+std::set<IdPair> brute_force(const core::ParticleStore& s, double extra) {
+  std::set<IdPair> out;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      const double cut = s.radius[i] + s.radius[j] + extra;
+      if ((s.position[i] - s.position[j]).squaredNorm() < cut * cut)
+        out.insert({std::min(s.id[i], s.id[j]), std::max(s.id[i], s.id[j])});
+    }
+  return out;
+}
+
+void expect_exact_list(bool stray, int threads) {
+  core::ParticleStore s = bidisperse_cloud(11, stray);
+  const double extra = 0.0015, max_r = 0.006;
+  const std::set<IdPair> expected = brute_force(s, extra);
+  core::NeighborGrid grid;
+  grid.sort(s, 2.0 * max_r + extra);
+  core::PairList list;
+  grid.build_pairs(s, extra, threads, list);
+  std::set<IdPair> listed;
+  for (const auto& [a, b] : list.pairs) {
+    ASSERT_LT(s.id[a], s.id[b]) << "pair not oriented lower id first";
+    ASSERT_TRUE(listed.insert({s.id[a], s.id[b]}).second) << "pair listed twice";
+  }
+  EXPECT_GT(expected.size(), 3000u);  // a dense cloud: the test has pairs to find
+  EXPECT_EQ(listed, expected);
+}
+
+}  // namespace
+
+TEST(NeighborList, BidisperseCloudMatchesBruteForce) {
+  expect_exact_list(false, 1);
+}
+TEST(NeighborList, BidisperseCloudWithStrayGrainMatchesBruteForceOnTwoThreads) {
+  expect_exact_list(true, 2);
+}
+
+// Each pair gets a state naming its two ids; after a reorder and a new build, every pair found
+// again carries the state of its own two ids, and new pairs start empty.
+TEST(NeighborList, HistoryFollowsTheIdsThroughAReorder) {
+  core::ParticleStore s = bidisperse_cloud(5, false);
+  const double extra = 0.0015, cell = 2 * 0.006 + extra;
+  core::NeighborGrid grid;
+  grid.sort(s, cell);
+  core::PairList list;
+  grid.build_pairs(s, extra, 1, list);
+  list.history.assign(list.size(), {});
+  list.holds_state.assign(list.size(), 0);
+  const auto tag = [](std::uint32_t a, std::uint32_t b) { return 1e-3 * a + 1e-9 * b; };
+  std::size_t kept = 0;
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    if (p % 3 == 0) continue;  // a third of the listed pairs are not in contact
+    const auto [a, b] = list.pairs[p];
+    std::get<0>(list.history[p]).spring.x() = tag(s.id[a], s.id[b]);
+    list.holds_state[p] = 1;
+    ++kept;
+  }
+  core::HistoryCarrier carrier;
+  carrier.save(s, list);
+  for (auto& x : s.position) x += 0.0005 * Vec3::Random();  // move, then sort again
+  grid.sort(s, cell);
+  grid.build_pairs(s, extra, 2, list);
+  carrier.restore(s, list, 2);
+  std::size_t restored = 0;
+  for (std::size_t p = 0; p < list.size(); ++p) {
+    if (!list.holds_state[p]) {
+      EXPECT_EQ(std::get<0>(list.history[p]).spring.x(), 0.0);
+      continue;
+    }
+    const auto [a, b] = list.pairs[p];
+    EXPECT_EQ(std::get<0>(list.history[p]).spring.x(), tag(s.id[a], s.id[b]));
+    ++restored;
+  }
+  EXPECT_GT(restored, kept / 2);  // most contacts survive a 0.5 mm jiggle
+  EXPECT_LE(restored, kept);
+}
