@@ -216,7 +216,8 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
   d.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!writes_outputs()) return d;  // every rank fits the same runs; rank 0 writes
   write_diagnosis(d);
-  if (o.apply && (d.verdict.kind == "effect" || d.verdict.kind == "indistinguishable"))
+  if (o.apply && (d.verdict.kind == "effect" || d.verdict.kind == "indistinguishable" ||
+                  d.verdict.kind == "partial"))
     apply_diagnosis(d, d.ranked.front());
   return d;
 }

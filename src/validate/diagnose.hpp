@@ -54,8 +54,9 @@ struct CandidateResult {
 };
 
 struct Verdict {
-  std::string kind;                    // "effect", "indistinguishable", "unexplained", "baseline"
-  std::string winner;                  // candidate id (kind effect / indistinguishable)
+  // "effect", "indistinguishable", "partial", "unexplained", "baseline"
+  std::string kind;
+  std::string winner;                  // candidate id (kind effect / indistinguishable / partial)
   std::string runner_up;               // candidate id when indistinguishable
   std::string text;                    // the plain-language verdict
   std::string separating_measurement;  // which measurement would separate the top two

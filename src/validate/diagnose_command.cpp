@@ -34,7 +34,8 @@ int diagnose_command(DiagnoseCommandOptions o) {
                  d.verdict.text.c_str(), d.runs_total, d.runs_executed, d.seconds,
                  (d.output_dir / "diagnosis.md").c_str());
     if (o.diagnose.apply) {
-      if (d.verdict.kind == "effect" || d.verdict.kind == "indistinguishable")
+      if (d.verdict.kind == "effect" || d.verdict.kind == "indistinguishable" ||
+          d.verdict.kind == "partial")
         std::fprintf(stderr, "diagnose: wrote %s; run `wetmix compare` on it\n",
                      (study.dir / (study.file.stem().string() + ".diagnosed.toml")).c_str());
       else

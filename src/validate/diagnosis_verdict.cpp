@@ -160,6 +160,17 @@ Verdict judge(const Diagnosis& d) {
     return v;
   }
   v.winner = best.candidate.id;
+  // χ² halved but not one failing point passes: the candidate is part of the misfit at most.
+  if (best.failing > 0 && best.failing >= base.failing) {
+    v.kind = "partial";
+    v.text = fmt::format(
+        "{}, {}, lowers chi^2 from {:.4g} to {:.4g} but fixes none of the {} failing points: it "
+        "explains part of the misfit at most. The model lacks something more; the residual "
+        "pattern with it below says where.",
+        best.candidate.description(), estimate_text(best), base.chi2, best.chi2, base.failing);
+    v.residual_pattern = describe_residuals(d, best);
+    return v;
+  }
   const CandidateResult* second = d.ranked.size() > 1 ? &d.ranked[1] : nullptr;
   if (second && second->candidate.id != "baseline" && second->delta < kIndistinguishable) {
     v.kind = "indistinguishable";

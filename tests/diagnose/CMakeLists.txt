@@ -1,6 +1,7 @@
 # wetmix diagnose: unit tests of its parts, and the hidden-effect tests (they run wetmix).
 wetmix_test(diagnose_unit_tests
   SOURCES pchip_test.cpp candidate_fit_test.cpp candidates_test.cpp apply_test.cpp
+          verdict_test.cpp
   LIBS wetmix_validate wetmix_models wetmix_case
   LABELS unit diagnose)
 
