@@ -2,7 +2,8 @@
 // once, oriented lower id first, and no other pair is; for a bidisperse cloud like the mixer's
 // (5 mm sand, 12 mm pebbles), clustered and with a stray grain far away (the grid's cell count is
 // bounded), on one and two threads. The history carrier hands each pair's state to the same two
-// ids after the particles are reordered.
+// ids after the particles are reordered. The pairs come ordered by lower index (the force
+// loop's partition needs it).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -42,16 +43,20 @@ std::set<IdPair> brute_force(const core::ParticleStore& s, double extra) {
   return out;
 }
 
-void expect_exact_list(bool stray, int threads) {
+// Cells sized for the pebbles, as Simulation::rebuild sizes them (2 R_max + extra).
+void expect_exact_list(bool stray, int threads, double cell_radius) {
   core::ParticleStore s = bidisperse_cloud(11, stray);
-  const double extra = 0.0015, max_r = 0.006;
+  const double extra = 0.0015;
   const std::set<IdPair> expected = brute_force(s, extra);
   core::NeighborGrid grid;
-  grid.sort(s, 2.0 * max_r + extra);
+  grid.sort(s, 2.0 * cell_radius + extra);
   core::PairList list;
   grid.build_pairs(s, extra, threads, list);
   std::set<IdPair> listed;
+  std::uint32_t last_lower = 0;
   for (const auto& [a, b] : list.pairs) {
+    ASSERT_GE(std::min(a, b), last_lower) << "pairs not ordered by lower index";
+    last_lower = std::min(a, b);
     ASSERT_LT(s.id[a], s.id[b]) << "pair not oriented lower id first";
     ASSERT_TRUE(listed.insert({s.id[a], s.id[b]}).second) << "pair listed twice";
   }
@@ -62,10 +67,29 @@ void expect_exact_list(bool stray, int threads) {
 }  // namespace
 
 TEST(NeighborList, BidisperseCloudMatchesBruteForce) {
-  expect_exact_list(false, 1);
+  expect_exact_list(false, 1, 0.006);
 }
 TEST(NeighborList, BidisperseCloudWithStrayGrainMatchesBruteForceOnTwoThreads) {
-  expect_exact_list(true, 2);
+  expect_exact_list(true, 2, 0.006);
+}
+
+// Continuous sizes (no two radii equal).
+TEST(NeighborList, PolydisperseCloudMatchesBruteForce) {
+  core::ParticleStore s;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 2000; ++k)
+    s.add(Vec3(0.1 * u(rng), 0.1 * u(rng), 0.05 * u(rng)), 0.001 + 0.006 * u(rng), 2500.0, 0);
+  const double extra = 0.001;
+  const std::set<IdPair> expected = brute_force(s, extra);
+  core::NeighborGrid grid;
+  grid.sort(s, 2.0 * 0.007 + extra);
+  core::PairList list;
+  grid.build_pairs(s, extra, 2, list);
+  std::set<IdPair> listed;
+  for (const auto& [a, b] : list.pairs) listed.insert({s.id[a], s.id[b]});
+  EXPECT_EQ(listed.size(), list.size()) << "a pair listed twice";
+  EXPECT_EQ(listed, expected);
 }
 
 // Each pair gets a state naming its two ids; after a reorder and a new build, every pair found
