@@ -85,6 +85,7 @@ SamplerOptions sampler_options(const nlohmann::json& options,
   o.empty_cells = in.choice("empty_cells", "skip", {"skip", "as_zero"}) == "skip"
                       ? EmptyCells::skip
                       : EmptyCells::as_zero;
+  o.min_particles = in.integer("min_particles", o.min_particles);
   in.reject_unknown();
   validate(o);
   return o;

@@ -22,6 +22,7 @@ void check_ranges(const SamplerOptions& o) {
   require(o.nx >= 1 && o.nx <= 10000, "nx", "must be between 1 and 10000");
   require(o.ny >= 1 && o.ny <= 10000, "ny", "must be between 1 and 10000");
   require(!std::isnan(o.max_height), "max_height", "must be a number");
+  require(o.min_particles >= 1, "min_particles", "must be at least 1");
   require(!o.pebble_materials.empty(), "pebble_materials", "must name at least one material");
   for (int pebble : o.pebble_materials) {
     require(material_selected(o.counted_materials, pebble), "counted_materials",
@@ -96,8 +97,9 @@ SamplerResult sampler_smh(const ParticleArrays& particles, const SamplerOptions&
     if (cell.total_mass > 0.0) {
       cell.pebble_mass_ratio = cell.pebble_mass / cell.total_mass;  // X_i of paper eq. 13
     }
-    cell.used = cell.pebble_mass_ratio.has_value() || options.empty_cells == EmptyCells::as_zero;
-    if (cell.used) ratios.push_back(cell.pebble_mass_ratio.value_or(0.0));
+    const bool sample = cell.pebble_mass_ratio && cell.particles >= options.min_particles;
+    cell.used = sample || options.empty_cells == EmptyCells::as_zero;
+    if (cell.used) ratios.push_back(sample ? *cell.pebble_mass_ratio : 0.0);
   }
   result.cells_used = static_cast<int>(ratios.size());
   if (!ratios.empty()) result.mean_ratio = mean(ratios);  // paper eq. 14
@@ -122,7 +124,8 @@ void to_json(nlohmann::json& out, const SamplerOptions& o) {
           std::isfinite(o.max_height) ? nlohmann::json(o.max_height) : nlohmann::json(nullptr)},
          {"pebble_materials", o.pebble_materials},
          {"counted_materials", o.counted_materials},
-         {"empty_cells", o.empty_cells == EmptyCells::skip ? "skip" : "as_zero"}};
+         {"empty_cells", o.empty_cells == EmptyCells::skip ? "skip" : "as_zero"},
+         {"min_particles", o.min_particles}};
 }
 
 void to_json(nlohmann::json& out, const SamplerResult& r) {

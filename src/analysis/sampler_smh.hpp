@@ -28,6 +28,9 @@ struct SamplerOptions {
   std::vector<int> pebble_materials;   // materials whose mass is the numerator of X_i; required
   std::vector<int> counted_materials;  // materials in the denominator; empty = all
   EmptyCells empty_cells = EmptyCells::skip;
+  // A cell holding fewer counted particles is no sample: it enters S_mh as an empty cell (a
+  // few bouncing grains would otherwise weigh like a full cell). 1 = every cell with mass.
+  int min_particles = 1;
 };
 
 struct SamplerCell {

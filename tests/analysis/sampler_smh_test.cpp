@@ -102,6 +102,26 @@ TEST(SamplerSmh, MatchesHandComputationWithEmptyCellsAsZero) {
   EXPECT_DOUBLE_EQ(*result.smh, std::sqrt(35.0 / 192.0));
 }
 
+TEST(SamplerSmh, CellsBelowMinParticlesAreNoSamples) {
+  // Cell (0,0) holds one grain: with min_particles = 2 it is left out. n = 2, X = ½, ¼:
+  // X̄ = 3/8, deviations ±1/8, Σ = 1/32, S_mh = sqrt(1/32 / 1).
+  SamplerOptions options = two_by_two();
+  options.min_particles = 2;
+  SamplerResult result = sampler_smh(hand_deposit().arrays(), options);
+  EXPECT_EQ(result.cells_used, 2);
+  EXPECT_FALSE(result.cells[0].used);
+  EXPECT_DOUBLE_EQ(*result.cells[0].pebble_mass_ratio, 1.0);  // still reported
+  EXPECT_DOUBLE_EQ(*result.smh, std::sqrt(1.0 / 32.0));
+  // As an empty cell under as_zero: X = 0, ½, ¼, 0; X̄ = 3/16, deviations −3/16, 5/16, 1/16,
+  // −3/16; Σ = 44/256; S_mh = sqrt(44/256 / 3).
+  options.empty_cells = EmptyCells::as_zero;
+  result = sampler_smh(hand_deposit().arrays(), options);
+  EXPECT_EQ(result.cells_used, 4);
+  EXPECT_DOUBLE_EQ(*result.smh, std::sqrt(44.0 / 768.0));
+  options.min_particles = 0;
+  EXPECT_THROW(sampler_smh(hand_deposit().arrays(), options), InputError);
+}
+
 int cells_holding(const SamplerResult& result) {
   int count = 0;
   for (const auto& cell : result.cells) count += cell.particles;
