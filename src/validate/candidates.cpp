@@ -83,8 +83,9 @@ bool case_matches_form(const CaseSpec& spec, const models::CandidateForm& form) 
   return false;
 }
 
-// The nominal radius of each material's grains (0 for wall-only materials): the mean size of
-// its fills' distributions and explicit particles (the app averages the drawn sizes instead).
+// The nominal radius of each material's grains (0 for wall-only materials), averaged over its
+// fills (the fixed or normal mean diameter, the midpoint of a uniform or sieve range) and
+// explicit particles; the app averages the drawn sizes instead.
 std::vector<double> nominal_radii(const CaseSpec& spec) {
   std::vector<double> sum(spec.materials.size(), 0.0), count(spec.materials.size(), 0.0);
   for (const auto& f : spec.fills) {
@@ -101,9 +102,8 @@ std::vector<double> nominal_radii(const CaseSpec& spec) {
 }
 
 // What an effect's natural_scale reads of one pair: the two materials and the effect's options.
-models::PairInputs pair_inputs(const CaseSpec& spec, const InteractionSpec& i,
-                               const std::string& effect) {
-  const std::vector<double> radii = nominal_radii(spec);
+models::PairInputs pair_inputs(const CaseSpec& spec, const std::vector<double>& radii,
+                               const InteractionSpec& i, const std::string& effect) {
   const auto props = [&](const std::string& name) {
     const int k = spec.material_index(name);
     models::MaterialProps m;
@@ -126,9 +126,10 @@ models::PairInputs pair_inputs(const CaseSpec& spec, const InteractionSpec& i,
 double natural_scale(const models::ParameterInfo& p, const CaseSpec& spec,
                      const std::string& effect, const std::vector<const InteractionSpec*>& pairs) {
   if (!p.natural_scale || pairs.empty()) return std::nan("");
+  const std::vector<double> radii = nominal_radii(spec);
   double log_sum = 0.0;
   for (const auto* i : pairs) {
-    const double v = p.natural_scale(pair_inputs(spec, *i, effect));
+    const double v = p.natural_scale(pair_inputs(spec, radii, *i, effect));
     if (!(v > 0.0) || !std::isfinite(v)) return std::nan("");
     log_sum += std::log(v);
   }
