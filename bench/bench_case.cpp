@@ -8,12 +8,15 @@
 //
 // wetmix_bench_case CASE --until T --state FILE [--set PATH=VALUE]... [--time-set PATH=VALUE]...
 //                   [--label NAME] [--steps 1000] [--warmup 200] [--threads 1,2]
-//                   [--export-meshes DIR] [--no-triangle-cache] [--dump-positions PREFIX]
+//                   [--export-meshes DIR] [--no-triangle-cache] [--scalar-contacts]
+//                   [--dump-positions PREFIX]
 // --set applies to the preparation and the timing, --time-set to the timing only
 // (so runs with other contact models start from one state).
 // --export-meshes writes every body at its pose at the state's time as ASCII
 // STL (DIR/<body>.stl), for the LIGGGHTS input of bench/peer. --no-triangle-cache
 // makes the mesh walls ask Embree for every particle every step (the former cost).
+// --scalar-contacts computes the particle pairs one at a time instead of in the
+// SIMD batch (models/contact_batch.hpp), for A/B runs of one binary.
 // --dump-positions writes the final positions in id order to PREFIX.<threads>
 // ("x y z" per line, 17 digits), so two builds can be compared number by number
 // (scripts/compare_positions.py) where the checksum only says equal or not.
@@ -50,6 +53,7 @@ struct Options {
   int steps = 1000, warmup = 200;
   std::vector<int> threads{1, 2};
   bool triangle_cache = true;
+  bool batched_contacts = true;
   std::string dump_positions;  // prefix; empty: none
 };
 
@@ -58,7 +62,8 @@ struct Options {
                "wetmix_bench_case: %s\nusage: wetmix_bench_case CASE --until T --state FILE "
                "[--set PATH=VALUE]... [--time-set PATH=VALUE]... [--label NAME] [--steps N] "
                "[--warmup N] [--threads 1,2] "
-               "[--export-meshes DIR] [--no-triangle-cache] [--dump-positions PREFIX]\n",
+               "[--export-meshes DIR] [--no-triangle-cache] [--scalar-contacts] "
+               "[--dump-positions PREFIX]\n",
                what.c_str());
   std::exit(2);
 }
@@ -104,6 +109,8 @@ Options parse(int argc, char** argv) {
       o.export_meshes = value();
     else if (a == "--no-triangle-cache")
       o.triangle_cache = false;
+    else if (a == "--scalar-contacts")
+      o.batched_contacts = false;
     else if (a == "--dump-positions")
       o.dump_positions = value();
     else if (a.rfind("--", 0) == 0)
@@ -202,6 +209,7 @@ void time_steps(const Options& o, const casefile::CaseSpec& spec, const bench::B
   app::RunSetup setup = app::build_run(spec, threads, false);
   auto& sim = *setup.sim;
   bench::load_state(state, sim);
+  sim.set_batched_contacts(o.batched_contacts);
   if (!o.export_meshes.empty()) export_meshes(sim, o.export_meshes);
   for (const auto& w : sim.walls())
     if (auto* mesh_wall = dynamic_cast<core::MeshWall*>(w.get()))

@@ -107,7 +107,10 @@ void Simulation::forces_and_kick(double h) {
     // (both write only the part's particles and its spill buffer).
     for (int t = thread; t < parts; t += stride) {
       clear_own_forces(t);
-      pair_forces(t);
+      if (batchable_)
+        pair_forces_batched(t);
+      else
+        pair_forces(t);
       part_wall_forces(t);
     }
 #pragma omp barrier
@@ -137,8 +140,15 @@ void Simulation::part_wall_forces(int part) {
   if (walls_.empty()) return;
   // Summed in a local copy: the parts' buffers may share cache lines.
   std::vector<WallLoad> loads(walls_.size());
-  for (std::uint32_t i = partition_.first_index[part]; i < partition_.first_index[part + 1]; ++i)
+  const std::uint32_t end = partition_.first_index[part + 1];
+  // A grain at a wall reads its slots (kWallSlots × 104 bytes, mostly not in
+  // cache): their first line is asked for a few grains ahead.
+  constexpr std::uint32_t ahead = 8;
+  for (std::uint32_t i = partition_.first_index[part]; i < end; ++i) {
+    if (i + ahead < end && slot_count_[i + ahead] > 0)
+      __builtin_prefetch(&slots_[(i + ahead) * kWallSlots]);
     wall_forces(i, loads.data());
+  }
   std::copy(loads.begin(), loads.end(), shared.begin());
 }
 
@@ -178,22 +188,6 @@ void Simulation::pair_forces(int part) {
   auto& s = store_;
   auto& b = buffers_[part];
   const std::uint32_t own_end = partition_.first_index[part + 1];
-  // Adds one particle's share: its own part writes the arrays, a later part's
-  // particle goes to the spill buffer.
-  auto add = [&](std::uint32_t i, const Vec3& f, const Vec3& t, const Vec3& r, double m) {
-    if (i < own_end) {
-      s.force[i] += f;
-      s.torque[i] += t;
-      s.rolling_torque[i] += r;
-      s.rolling_resistance[i] += m;
-    } else {
-      const std::uint32_t k = i - own_end;
-      b.force[k] += f;
-      b.torque[k] += t;
-      b.rolling[k] += r;
-      b.resistance[k] += m;
-    }
-  };
   // Without gap effects a pair interacts only when touching: the distance test
   // needs no material lookup.
   const bool gaps = pairs_.max_range() > 0.0;
@@ -242,8 +236,8 @@ void Simulation::pair_forces(int part) {
     list_.holds_state[p] = k.overlap > 0.0 || r.holds_state;
     const Vec3 f = r.normal_total() * k.normal + r.tangential;
     const Vec3 n_x_ft = k.normal.cross(r.tangential);
-    add(ia, f, r.torque_i - k.lever_i * n_x_ft, r.rolling_i, r.resistance_i);
-    add(ib, -f, r.torque_j - k.lever_j * n_x_ft, r.rolling_j, r.resistance_j);
+    add_share(b, own_end, ia, f, r.torque_i - k.lever_i * n_x_ft, r.rolling_i, r.resistance_i);
+    add_share(b, own_end, ib, -f, r.torque_j - k.lever_j * n_x_ft, r.rolling_j, r.resistance_j);
   }
 }
 

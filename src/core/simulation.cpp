@@ -17,6 +17,7 @@ Simulation::Simulation(std::vector<Material> materials, PairTable pairs, Simulat
   if (config_.threads < 1) config_.threads = omp_get_max_threads();
   buffers_.resize(config_.threads);
   removed_.assign(materials_.size(), 0);
+  prepare_batch();
 }
 
 std::uint64_t Simulation::removed_count() const {

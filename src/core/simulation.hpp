@@ -13,6 +13,7 @@
 #include "core/pair_table.hpp"
 #include "core/particles.hpp"
 #include "core/walls.hpp"
+#include "models/contact_batch.hpp"
 
 namespace wetmix::core {
 
@@ -27,6 +28,10 @@ struct SimulationConfig {
   // LIGGGHTS's `thermo_modify lost ignore`).
   bool remove_outside = false;
   double max_speed = 200.0;  // m/s; faster means the run went unstable
+  // Touching pairs of Hertz–Mindlin (+ type A or CDT rolling friction) go through
+  // the SIMD batch (models/contact_batch.hpp) when every pair of the table is of
+  // that kind; false keeps the one-contact-at-a-time path (tests, benchmarks).
+  bool batched_contacts = true;
 };
 
 // A failed run: names the particle, the time and the likely cause.
@@ -96,6 +101,14 @@ class Simulation {
   // (time, steps) exactly as the uninterrupted run would.
   void resume_at(double time, std::uint64_t steps);
   void set_skin(double skin) { config_.skin = skin; }
+  // Whether the particle pairs go through the SIMD batch (SimulationConfig::batched_contacts
+  // and a table the batch covers).
+  bool contacts_batched() const { return batchable_; }
+  // SimulationConfig::batched_contacts after construction (tests, benchmarks).
+  void set_batched_contacts(bool on) {
+    config_.batched_contacts = on;
+    prepare_batch();
+  }
 
  private:
   std::vector<Material> materials_;
@@ -150,6 +163,10 @@ class Simulation {
   };
   Partition partition_;
   std::vector<ThreadBuffers> buffers_;
+  // Per material pair (a × count + b) the batch's constants; batchable_ when
+  // every pair is Hertz–Mindlin with at most type A or CDT rolling friction.
+  std::vector<models::ContactBatch<8>::Constants> batch_constants_;
+  bool batchable_ = false;
   std::vector<WallLoad> wall_loads_;
 
   double time_ = 0.0;
@@ -175,6 +192,21 @@ class Simulation {
   bool kick_and_drift(double h);
   void clear_own_forces(int part);
   void pair_forces(int part);
+  // One particle's share of a pair: its own part writes the arrays, a later
+  // part's particle goes to the part's spill buffer.
+  void add_share(ThreadBuffers& b, std::uint32_t own_end, std::uint32_t i, const Vec3& f,
+                 const Vec3& t, const Vec3& r, double m) {
+    auto& s = store_;
+    if (i < own_end) {
+      s.force[i] += f, s.torque[i] += t, s.rolling_torque[i] += r, s.rolling_resistance[i] += m;
+    } else {
+      const std::uint32_t k = i - own_end;
+      b.force[k] += f, b.torque[k] += t, b.rolling[k] += r, b.resistance[k] += m;
+    }
+  }
+  // The same for tables whose every pair the SIMD batch covers (pair_batch.cpp).
+  void pair_forces_batched(int part);
+  void prepare_batch();  // fills batch_constants_ and batchable_ from pairs_
   void part_wall_forces(int part);
   void add_spills(std::uint32_t lo, std::uint32_t hi);  // into particles [lo, hi)
   void wall_forces(std::size_t i, WallLoad* loads);

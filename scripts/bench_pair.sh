@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Paired A/B timing on a shared machine (docs/performance.md): the mixer benchmark of
+# scripts/bench_peer.sh (CDT physics, one thread) run as two processes started at the same
+# moment, N times; prints both CPU times and their ratio B/A per pair, and the median ratio.
+# Paired runs see the same machine, so their ratio spreads by a few per cent where sequential
+# runs of one binary spread by up to 2x.
+# Usage: scripts/bench_pair.sh [N=5] [BIN_A] [BIN_B] ["ARGS_A"] ["ARGS_B"]
+#   e.g. scripts/bench_pair.sh 5 build/bench/wetmix_bench_case build/bench/wetmix_bench_case \
+#          "--scalar-contacts" ""          (the batch against the one-contact path)
+# STEPS (600) and WARMUP (100) from the environment; the state is scripts/bench_peer.sh's.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+n=${1:-5}
+a=${2:-build/bench/wetmix_bench_case}
+b=${3:-$a}
+args_a=${4:-}
+args_b=${5:-}
+state=${WETMIX_BUILD:-build}/bench_states/mixer.data
+[ -f "$state" ] || { echo "scripts/bench_pair.sh: $state missing (run scripts/bench_peer.sh once)" >&2; exit 2; }
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
+common=(cases/mixer/case.toml --label mixer_cdt --state "$state" --until 0.35
+  --set fill.sand.start=0.06 --set bodies.shaft.motion.0.start=0.2
+  --time-set model.rolling_friction.model=cdt
+  --time-set interactions.sand-sand.restitution=0.051
+  --time-set interactions.sand-wall.restitution=0.051
+  --steps "${STEPS:-600}" --warmup "${WARMUP:-100}" --threads 1)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cpu() { sed -n 's/.* cpu_s=\([^ ]*\).*/\1/p' "$1" | tail -1; }
+for i in $(seq "$n"); do
+  # shellcheck disable=SC2086
+  "$a" "${common[@]}" $args_a > "$tmp/a.txt" 2>&1 &
+  # shellcheck disable=SC2086
+  "$b" "${common[@]}" $args_b > "$tmp/b.txt" 2>&1
+  wait
+  ca=$(cpu "$tmp/a.txt") cb=$(cpu "$tmp/b.txt")
+  awk -v a="$ca" -v b="$cb" -v i="$i" 'BEGIN { printf "pair %d: A %.3f s  B %.3f s  B/A %.3f\n", i, a, b, b / a }' |
+    tee -a "$tmp/ratios.txt"
+done
+awk '{ r[NR] = $NF } END { n = asort(r); m = n % 2 ? r[(n + 1) / 2] : (r[n / 2] + r[n / 2 + 1]) / 2;
+  printf "median B/A CPU time over %d pairs: %.3f\n", n, m }' "$tmp/ratios.txt"

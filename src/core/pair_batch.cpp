@@ -1,0 +1,128 @@
+// The particle-pair loop through the SIMD contact batch (models/contact_batch.hpp):
+// a scalar pass over the listed pairs does the distance test and gathers each
+// touching pair into a lane; every eight touching pairs are computed together and
+// their shares added in pair order, as Simulation::pair_forces adds them.
+// GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
+// (a known false positive, GCC bug 105593); the pragma must precede Eigen's include.
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "core/simulation.hpp"
+
+namespace wetmix::core {
+
+using models::Effects;
+using Batch = models::ContactBatch<8>;
+
+namespace {
+
+// Registry positions of the two effects the batch computes.
+constexpr std::size_t kHertz = 0, kRolling = 3;
+static_assert(
+    std::is_same_v<std::tuple_element_t<kHertz, Effects::Params>, models::HertzMindlin::Params>);
+static_assert(std::is_same_v<std::tuple_element_t<kRolling, Effects::Params>,
+                             models::RollingFriction::Params>);
+constexpr models::EffectMask kHertzBit = models::EffectMask{1} << kHertz;
+constexpr models::EffectMask kRollingBit = models::EffectMask{1} << kRolling;
+
+// Copies a pair's kinematic inputs into lane l (the loads pair_forces makes).
+void gather(Batch& x, int l, const ParticleStore& s, const Vec3& d, double ra, double rb,
+            std::uint32_t i, std::uint32_t j) {
+  x.dx[l] = d.x(), x.dy[l] = d.y(), x.dz[l] = d.z(), x.ra[l] = ra, x.rb[l] = rb;
+  x.ma[l] = s.mass[i], x.mb[l] = s.mass[j];
+  const Vec3 v = s.velocity[i] - s.velocity[j];
+  const Vec3 p = s.velocity_predicted[i] - s.velocity_predicted[j];
+  x.vx[l] = v.x(), x.vy[l] = v.y(), x.vz[l] = v.z();
+  x.px[l] = p.x(), x.py[l] = p.y(), x.pz[l] = p.z();
+  const Vec3 &wa = s.omega[i], &wb = s.omega[j];
+  x.wax[l] = wa.x(), x.way[l] = wa.y(), x.waz[l] = wa.z();
+  x.wbx[l] = wb.x(), x.wby[l] = wb.y(), x.wbz[l] = wb.z();
+  const Vec3 &pa = s.omega_predicted[i], &pb = s.omega_predicted[j];
+  x.pax[l] = pa.x(), x.pay[l] = pa.y(), x.paz[l] = pa.z();
+  x.pbx[l] = pb.x(), x.pby[l] = pb.y(), x.pbz[l] = pb.z();
+}
+
+}  // namespace
+
+void Simulation::prepare_batch() {
+  const std::size_t count = pairs_.material_count();
+  batch_constants_.assign(count * count, {});
+  batchable_ = config_.batched_contacts && pairs_.max_range() == 0.0;
+  for (std::size_t a = 0; a < count; ++a)
+    for (std::size_t b = 0; b < count; ++b) {
+      const models::PairModel& pm = pairs_.get(static_cast<int>(a), static_cast<int>(b));
+      const auto& hm = std::get<kHertz>(pm.params);
+      const auto& rf = std::get<kRolling>(pm.params);
+      const bool rolling = pm.mask & kRollingBit;
+      using Model = models::RollingFriction::Model;
+      batchable_ = batchable_ && (pm.mask & ~(kHertzBit | kRollingBit)) == 0 &&
+                   (pm.mask & kHertzBit) && (!rolling || rf.model != Model::Epsd2);
+      Batch::Constants& c = batch_constants_[a * count + b];
+      c.e_star = hm.e_star, c.g_star = hm.g_star, c.mu_s = hm.mu_s;
+      c.normal_damping = hm.normal_damping, c.tangential_damping = hm.tangential_damping;
+      c.cap_contact = hm.cap == models::HertzMindlin::CapForce::Contact;
+      c.mu_r = rolling ? rf.mu_r : 0.0;
+      c.cdt = rolling && rf.model == Model::Cdt;
+    }
+}
+
+void Simulation::pair_forces_batched(int part) {
+  auto& b = buffers_[part];
+  const std::uint32_t own_end = partition_.first_index[part + 1];
+  const auto& s = store_;
+  const std::size_t materials = pairs_.material_count();
+  Batch x;
+  std::size_t lane_pair[Batch::lanes];
+  const std::size_t last = list_.pairs.empty() ? 0 : list_.pairs.size() - 1;
+  int filled = 0;
+  // Computes the filled lanes (the rest repeat lane 0) and adds their shares.
+  auto flush = [&] {
+    x.pad(filled);
+    x.compute(config_.dt);
+    for (int l = 0; l < filled; ++l) {
+      const std::size_t p = lane_pair[l];
+      const auto [ia, ib] = list_.pairs[p];
+      auto& state = list_.history[p];
+      if (!(x.overlap[l] > 0.0)) {  // rounded to contact: Effects::evaluate's separated branch
+        Effects::reset(state);
+        list_.holds_state[p] = 0;
+        continue;
+      }
+      std::get<kHertz>(state).spring = Vec3(x.sx[l], x.sy[l], x.sz[l]);
+      list_.holds_state[p] = 1;
+      const Vec3 f(x.fx[l], x.fy[l], x.fz[l]), tau(x.taux[l], x.tauy[l], x.tauz[l]);
+      add_share(b, own_end, ia, f, Vec3(x.tix[l], x.tiy[l], x.tiz[l]), -tau, x.res_i[l]);
+      add_share(b, own_end, ib, -f, Vec3(x.tjx[l], x.tjy[l], x.tjz[l]), tau, x.res_j[l]);
+    }
+    filled = 0;
+  };
+  for (std::size_t p = partition_.first_pair[part]; p < partition_.first_pair[part + 1]; ++p) {
+    const auto [ia, ib] = list_.pairs[p];
+    // The history streams from memory (72 bytes a pair); the spring's line is asked
+    // for 16 pairs ahead (1 % in paired runs; docs/performance.md).
+    __builtin_prefetch(&std::get<kHertz>(list_.history[std::min(p + 16, last)]));
+    const Eigen::Vector4d& sa = spheres_[ia];
+    const Eigen::Vector4d& sb = spheres_[ib];
+    const Vec3 d = sa.head<3>() - sb.head<3>();
+    const double touch = sa[3] + sb[3];
+    if (d.squaredNorm() >= touch * touch) {
+      if (list_.holds_state[p]) {
+        Effects::reset(list_.history[p]);
+        list_.holds_state[p] = 0;
+      }
+      continue;
+    }
+    gather(x, filled, s, d, sa[3], sb[3], ia, ib);
+    x.set_constants(filled, batch_constants_[s.material[ia] * materials + s.material[ib]]);
+    const Vec3& spring = std::get<kHertz>(list_.history[p]).spring;
+    x.sx[filled] = spring.x(), x.sy[filled] = spring.y(), x.sz[filled] = spring.z();
+    lane_pair[filled++] = p;
+    if (filled == Batch::lanes) flush();
+  }
+  if (filled > 0) flush();
+}
+
+}  // namespace wetmix::core

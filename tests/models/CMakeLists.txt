@@ -1,0 +1,1 @@
+wetmix_test(test_models_contact_batch SOURCES test_contact_batch.cpp LIBS wetmix_core LABELS unit)
