@@ -37,5 +37,6 @@ for i in $(seq "$n"); do
   awk -v a="$ca" -v b="$cb" -v i="$i" 'BEGIN { printf "pair %d: A %.3f s  B %.3f s  B/A %.3f\n", i, a, b, b / a }' |
     tee -a "$tmp/ratios.txt"
 done
-awk '{ r[NR] = $NF } END { n = asort(r); m = n % 2 ? r[(n + 1) / 2] : (r[n / 2] + r[n / 2 + 1]) / 2;
-  printf "median B/A CPU time over %d pairs: %.3f\n", n, m }' "$tmp/ratios.txt"
+awk '{ print $NF }' "$tmp/ratios.txt" | sort -n |
+  awk '{ r[NR] = $1 } END { m = NR % 2 ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2;
+    printf "median B/A CPU time over %d pairs: %.3f\n", NR, m }'
