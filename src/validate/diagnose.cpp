@@ -29,6 +29,15 @@ void borrow_spread(std::vector<Spread>& design, const std::vector<Spread>& basel
     if (design[p].count < 2 && baseline[p].count >= 2) design[p].sd = baseline[p].sd;
 }
 
+}  // namespace
+
+bool seed_scatter_known(const std::vector<Spread>& baseline) {
+  return std::any_of(baseline.begin(), baseline.end(),
+                     [](const Spread& s) { return s.count >= 2; });
+}
+
+namespace {
+
 ParameterEstimate estimate_of(const FitParameter& par, const FitResult& f) {
   ParameterEstimate e{par, par.at(f.u)};
   e.low68 = par.at(f.interval68.low), e.high68 = par.at(f.interval68.high);
@@ -206,6 +215,7 @@ Diagnosis diagnose(const Study& study, const DiagnoseOptions& o) {
   if (!all_finite(runs.spreads(p.baseline)))
     throw RunFailure("diagnose: the unchanged case failed to run (see the runs' run.log)");
   d.baseline.points = evaluate_points(d.measured, runs.spreads(p.baseline), study.tolerance);
+  d.seed_scatter_known = seed_scatter_known(runs.spreads(p.baseline));
   score(d.baseline, d.measured.size(), o.criterion);
   for (auto& f : fits) (f.left_out.empty() ? d.ranked : d.left_out).push_back(std::move(f));
   d.ranked.push_back(d.baseline);

@@ -74,6 +74,9 @@ struct Diagnosis {
   std::vector<CandidateResult> ranked;    // best first, baseline included
   std::vector<CandidateResult> left_out;  // candidates with fewer than two runnable values
   Verdict verdict;
+  // Whether the baseline ran with two or more seeds, so the runs' seed-to-seed scatter enters
+  // the χ² and the intervals (design runs with one seed borrow it); false with replicates = 1.
+  bool seed_scatter_known = false;
   int runs_total = 0, runs_executed = 0;
   double seconds = 0.0;
   std::filesystem::path output_dir;
@@ -83,6 +86,9 @@ struct Diagnosis {
 // folder (and the diagnosed case and study with options.apply). Throws casefile::InputError for
 // bad input or a budget too small, RunFailure when a run fails.
 Diagnosis diagnose(const Study& study, const DiagnoseOptions& options);
+
+// True when any point of the baseline has two or more runs (a spread of its own).
+bool seed_scatter_known(const std::vector<Spread>& baseline);
 
 // The verdict of ranked results (diagnosis_verdict.cpp).
 Verdict judge(const Diagnosis& d);

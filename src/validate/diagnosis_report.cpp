@@ -102,6 +102,7 @@ json diagnosis_json(const Diagnosis& d) {
           {"observable", d.study.observable},
           {"tolerance", d.study.tolerance},
           {"runs", {{"total", d.runs_total}, {"executed", d.runs_executed}}},
+          {"seed_scatter_known", d.seed_scatter_known},
           {"seconds", d.seconds},
           {"ranking", ranked},
           {"left_out", left_out_json(d)},
@@ -136,6 +137,11 @@ std::string diagnosis_md(const Diagnosis& d) {
               : "",
       d.runs_total, d.runs_executed, d.seconds);
   md += "## Verdict\n\n" + d.verdict.text + "\n\n";
+  if (!d.seed_scatter_known)
+    md +=
+        "**Uncertainty:** the study runs one seed per value (`replicates = 1`), so χ² and the "
+        "intervals below hold the measurements' scatter only, not the runs' seed-to-seed "
+        "scatter; set `replicates` ≥ 2 in the study to include it.\n\n";
   if (!d.verdict.separating_measurement.empty())
     md += "**What would separate them:** " + d.verdict.separating_measurement + "\n\n";
   md += "**Residual pattern:** " + d.verdict.residual_pattern + "\n\n";

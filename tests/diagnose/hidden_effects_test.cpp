@@ -9,7 +9,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "validate/compare.hpp"
 #include "validate/diagnose.hpp"
@@ -139,6 +141,11 @@ TEST_P(HiddenEffectTest, DiagnoseNamesTheHiddenEffectAndTheErrorFalls) {
   std::ifstream in(d.output_dir / "diagnosis.json");
   const auto json = nlohmann::json::parse(in);
   EXPECT_EQ(json["verdict"]["winner"], h.winner);
+  // The studies run one seed per value: the report says the intervals leave the seed scatter out.
+  EXPECT_EQ(json["seed_scatter_known"], false);
+  std::ifstream md_in(d.output_dir / "diagnosis.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("not the runs' seed-to-seed scatter"), std::string::npos);
   EXPECT_TRUE(fs::exists(d.output_dir / "residuals.png"));
 
   const auto after = validate::compare(validate::load_study(dir / "study.diagnosed.toml"), {2});

@@ -62,4 +62,13 @@ TEST(DiagnoseVerdict, NeitherFixingNorHalvingIsUnexplained) {
   EXPECT_EQ(judge(d).kind, "unexplained");
 }
 
+// The seed-to-seed scatter is known once a baseline point has two runs (replicates ≥ 2);
+// with one run per point the report says its χ² and intervals leave it out.
+TEST(DiagnoseUncertainty, SeedScatterIsKnownFromTwoBaselineRuns) {
+  EXPECT_FALSE(seed_scatter_known({{10.0, 0.0, 1}, {11.0, 0.0, 1}}));
+  EXPECT_TRUE(seed_scatter_known({{10.0, 0.3, 3}, {11.0, 0.2, 3}}));
+  EXPECT_TRUE(seed_scatter_known({{10.0, 0.0, 2}}));  // deterministic: known to be zero
+  EXPECT_FALSE(seed_scatter_known({}));
+}
+
 }  // namespace wetmix::validate
