@@ -15,7 +15,7 @@
 namespace wetmix::core {
 
 using models::Effects;
-using Batch = models::ContactBatch<8>;
+using Batch = PairBatch;
 
 namespace {
 

@@ -17,6 +17,9 @@
 
 namespace wetmix::core {
 
+// The SIMD contact batch the pair loop uses: eight doubles, one AVX-512 register.
+using PairBatch = models::ContactBatch<8>;
+
 struct SimulationConfig {
   double dt = 1e-6;
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
@@ -165,7 +168,7 @@ class Simulation {
   std::vector<ThreadBuffers> buffers_;
   // Per material pair (a × count + b) the batch's constants; batchable_ when
   // every pair is Hertz–Mindlin with at most type A or CDT rolling friction.
-  std::vector<models::ContactBatch<8>::Constants> batch_constants_;
+  std::vector<PairBatch::Constants> batch_constants_;
   bool batchable_ = false;
   std::vector<WallLoad> wall_loads_;
 

@@ -23,7 +23,7 @@ using models::ContactKinematics;
 using models::ContactResult;
 using models::Effects;
 using models::Vec3;
-using Batch = models::ContactBatch<8>;
+using Batch = core::PairBatch;  // the batch the core's pair loop uses
 
 constexpr std::size_t kHertz = 0, kRolling = 3;
 constexpr models::EffectMask kMask = (1u << kHertz) | (1u << kRolling);
