@@ -144,9 +144,15 @@ void Simulation::part_wall_forces(int part) {
   // A grain at a wall reads its slots (kWallSlots × 104 bytes, mostly not in
   // cache): their first line is asked for a few grains ahead.
   constexpr std::uint32_t ahead = 8;
+  // A grain every wall has proven far from (far_walls_, walls 0–31 only) and
+  // without slots to clear has nothing to do here: most grains of a mixer.
+  const auto wall_count = static_cast<std::uint32_t>(walls_.size());
+  const bool may_skip = wall_count <= 32;
+  const std::uint32_t all_far = wall_count >= 32 ? ~0u : (1u << wall_count) - 1u;
   for (std::uint32_t i = partition_.first_index[part]; i < end; ++i) {
     if (i + ahead < end && slot_count_[i + ahead] > 0)
       __builtin_prefetch(&slots_[(i + ahead) * kWallSlots]);
+    if (may_skip && far_walls_[i] == all_far && slot_count_[i] == 0) continue;
     wall_forces(i, loads.data());
   }
   std::copy(loads.begin(), loads.end(), shared.begin());

@@ -65,6 +65,8 @@ class Wall {
 
 // An infinite analytic plane through `point` with unit `normal` (towards the
 // particles); the particles' side is where (x − point)·n > 0.
+// Grains well in front of it are skipped while they stay so (far_outside): a
+// floor under a mixer is otherwise asked about every grain at every step.
 class PlaneWall final : public Wall {
  public:
   PlaneWall(std::string name, int material, const Vec3& point, const Vec3& normal,
@@ -72,9 +74,22 @@ class PlaneWall final : public Wall {
   void update(double t) override;
   int find(const Vec3& centre, double radius, double margin, WallHit* out, int max) const override;
   Vec3 velocity_at(const Vec3&) const override { return velocity_; }
+  // |signed distance| < reach: find() can report a contact only then.
+  bool may_touch(const Vec3& centre, double reach) const override;
+  void reset_particles(std::size_t particles, double skin) override;
+  std::uint64_t epoch() const override { return epoch_; }
+  // In front by more than reach + kReachSkins skins (proof in walls.cpp).
+  bool far_outside(const Vec3& centre, double reach) const override;
+
+  static constexpr double kReachSkins = 3.0;
 
  private:
   Vec3 origin_, point_, normal_, velocity_;
+  double skin_ = 0.0;
+  std::uint64_t epoch_ = 0;
+  Vec3 epoch_point_ = Vec3::Zero();  // point_ when the epoch began
+
+  double signed_distance(const Vec3& c) const { return (c - point_).dot(normal_); }
 };
 
 }  // namespace wetmix::core
