@@ -265,15 +265,12 @@ void Simulation::add_spills(std::uint32_t lo, std::uint32_t hi) {
   }
 }
 
-void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
+int Simulation::wall_hits(std::size_t i, WallHit* hits, int* hit_wall) {
   const double margin = pairs_.max_range();
   const int wall_count = static_cast<int>(walls_.size());
-  auto& s = store_;
-  WallHit hits[kWallSlots];
-  int hit_wall[kWallSlots];
+  const Vec3 x = store_.position[i];
+  const double radius = store_.radius[i];
   int count = 0;
-  const Vec3 x = s.position[i];
-  const double radius = s.radius[i];
   std::uint32_t far = far_walls_[i];
   for (int w = 0; w < wall_count && count < kWallSlots; ++w) {
     const std::uint32_t bit = w < 32 ? 1u << w : 0u;
@@ -288,6 +285,64 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
     count += m;
   }
   far_walls_[i] = far;
+  return count;
+}
+
+// History follows the contact of the same wall whose normal is closest (so it
+// survives a move from one triangle to its neighbour); −1 when none is within 45°.
+int Simulation::matching_slot(const WallSlot* old_slots, int old_count, unsigned used, int wall,
+                              const Vec3& normal) {
+  int best = -1;
+  double best_dot = 0.7;
+  for (int k = 0; k < old_count; ++k) {
+    if ((used >> k & 1u) || old_slots[k].wall != wall) continue;
+    const double c = old_slots[k].normal.dot(normal);
+    if (c > best_dot) best_dot = c, best = k;
+  }
+  return best;
+}
+
+bool Simulation::wall_contact(std::size_t i, const WallHit& hit, int w, Effects::States& state,
+                              WallLoad* loads) {
+  auto& s = store_;
+  const Vec3 x = s.position[i];
+  const double radius = s.radius[i];
+  const Wall& wall = *walls_[w];
+  const models::PairModel& pm = pairs_.get(s.material[i], wall.material());
+  ContactKinematics k;
+  k.normal = hit.normal;
+  k.overlap = radius - hit.distance;
+  k.lever_i = radius - 0.5 * k.overlap;
+  k.lever_j = 0.0;
+  const Vec3 contact = x - k.lever_i * k.normal;
+  k.relative_velocity =
+      s.velocity[i] - k.lever_i * s.omega[i].cross(k.normal) - wall.velocity_at(contact);
+  k.damping_velocity = s.velocity_predicted[i] - k.lever_i * s.omega_predicted[i].cross(k.normal) -
+                       wall.velocity_at(contact);
+  k.omega_i = s.omega[i];
+  k.omega_j = wall.angular_velocity();
+  k.radius_i = radius;
+  k.radius_j = 0.0;
+  k.r_eff = radius;
+  k.m_eff = s.mass[i];
+  k.dt = config_.dt;
+  k.wall = true;
+  ContactResult r;
+  Effects::evaluate(k, pm.mask, pm.params, state, r);
+  const Vec3 f = r.normal_total() * k.normal + r.tangential;
+  s.force[i] += f;
+  s.torque[i] += r.torque_i - k.lever_i * k.normal.cross(r.tangential);
+  s.rolling_torque[i] += r.rolling_i;
+  s.rolling_resistance[i] += r.resistance_i;
+  loads[w].force -= f;
+  loads[w].torque -= contact.cross(f);
+  return k.overlap > 0.0 || r.holds_state;
+}
+
+void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
+  WallHit hits[kWallSlots];
+  int hit_wall[kWallSlots];
+  const int count = wall_hits(i, hits, hit_wall);
   WallSlot* slots = &slots_[i * kWallSlots];
   const int old_count = slot_count_[i];
   if (count == 0 && old_count == 0) return;
@@ -298,51 +353,14 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
   unsigned used = 0;
   int kept = 0;
   for (int h = 0; h < count; ++h) {
-    // History follows the contact of the same wall whose normal is closest
-    // (so it survives a move from one triangle to its neighbour).
-    int best = -1;
-    double best_dot = 0.7;
-    for (int k = 0; k < old_count; ++k) {
-      if ((used >> k & 1u) || old_slots[k].wall != hit_wall[h]) continue;
-      const double c = old_slots[k].normal.dot(hits[h].normal);
-      if (c > best_dot) best_dot = c, best = k;
-    }
+    const int best = matching_slot(old_slots.data(), old_count, used, hit_wall[h], hits[h].normal);
     Effects::States state{};
     if (best >= 0) {
       used |= 1u << best;
       state = old_slots[best].state;
     }
-    const Wall& wall = *walls_[hit_wall[h]];
-    const models::PairModel& pm = pairs_.get(s.material[i], wall.material());
-    ContactKinematics k;
-    k.normal = hits[h].normal;
-    k.overlap = radius - hits[h].distance;
-    k.lever_i = radius - 0.5 * k.overlap;
-    k.lever_j = 0.0;
-    const Vec3 contact = x - k.lever_i * k.normal;
-    k.relative_velocity =
-        s.velocity[i] - k.lever_i * s.omega[i].cross(k.normal) - wall.velocity_at(contact);
-    k.damping_velocity = s.velocity_predicted[i] -
-                         k.lever_i * s.omega_predicted[i].cross(k.normal) -
-                         wall.velocity_at(contact);
-    k.omega_i = s.omega[i];
-    k.omega_j = wall.angular_velocity();
-    k.radius_i = radius;
-    k.radius_j = 0.0;
-    k.r_eff = radius;
-    k.m_eff = s.mass[i];
-    k.dt = config_.dt;
-    k.wall = true;
-    ContactResult r;
-    Effects::evaluate(k, pm.mask, pm.params, state, r);
-    if (k.overlap > 0.0 || r.holds_state) slots[kept++] = WallSlot{hit_wall[h], k.normal, state};
-    const Vec3 f = r.normal_total() * k.normal + r.tangential;
-    s.force[i] += f;
-    s.torque[i] += r.torque_i - k.lever_i * k.normal.cross(r.tangential);
-    s.rolling_torque[i] += r.rolling_i;
-    s.rolling_resistance[i] += r.resistance_i;
-    loads[hit_wall[h]].force -= f;
-    loads[hit_wall[h]].torque -= contact.cross(f);
+    if (wall_contact(i, hits[h], hit_wall[h], state, loads))
+      slots[kept++] = WallSlot{hit_wall[h], hits[h].normal, state};
   }
   // Slots beyond the count stay at their defaults.
   std::fill(slots + kept, slots + std::max(kept, old_count), WallSlot{});

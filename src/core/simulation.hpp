@@ -212,6 +212,14 @@ class Simulation {
   void prepare_batch();  // fills batch_constants_ and batchable_ from pairs_
   void part_wall_forces(int part);
   void add_spills(std::uint32_t lo, std::uint32_t hi);  // into particles [lo, hi)
+  // The contacts of particle i with the walls (at most kWallSlots); updates far_walls_.
+  int wall_hits(std::size_t i, WallHit* hits, int* hit_wall);
+  static int matching_slot(const WallSlot* old_slots, int old_count, unsigned used, int wall,
+                           const Vec3& normal);
+  // One wall contact through Effects::evaluate: adds its force and load; true
+  // when its slot is kept (touching or holding state).
+  bool wall_contact(std::size_t i, const WallHit& hit, int wall, models::Effects::States& state,
+                    WallLoad* loads);
   void wall_forces(std::size_t i, WallLoad* loads);
   void kick(std::size_t i, double h);
   bool state_ok(std::size_t i) const;
