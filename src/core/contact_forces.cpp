@@ -315,10 +315,10 @@ bool Simulation::wall_contact(std::size_t i, const WallHit& hit, int w, Effects:
   k.lever_i = radius - 0.5 * k.overlap;
   k.lever_j = 0.0;
   const Vec3 contact = x - k.lever_i * k.normal;
-  k.relative_velocity =
-      s.velocity[i] - k.lever_i * s.omega[i].cross(k.normal) - wall.velocity_at(contact);
-  k.damping_velocity = s.velocity_predicted[i] - k.lever_i * s.omega_predicted[i].cross(k.normal) -
-                       wall.velocity_at(contact);
+  const Vec3 wall_velocity = wall.velocity_at(contact);  // one virtual call for both velocities
+  k.relative_velocity = s.velocity[i] - k.lever_i * s.omega[i].cross(k.normal) - wall_velocity;
+  k.damping_velocity =
+      s.velocity_predicted[i] - k.lever_i * s.omega_predicted[i].cross(k.normal) - wall_velocity;
   k.omega_i = s.omega[i];
   k.omega_j = wall.angular_velocity();
   k.radius_i = radius;
