@@ -24,13 +24,14 @@ std::uint32_t lower_index(const std::array<std::uint32_t, 2>& pair) {
 
 }  // namespace
 
-std::vector<double> Simulation::phase_one_costs() const {
+void Simulation::phase_one_costs() {
   // Rough cost units per particle of the first phase, from the 1-thread profile:
   // every listed pair's distance test 1, a touching pair's contact ~8 in all. Only
   // from what a checkpoint restores (the list, the positions at its build), so a
   // resumed run splits as the uninterrupted one did and sums in the same order.
   constexpr double kPair = 1.0, kTouching = 7.0, kParticle = 1.0;
-  std::vector<double> cost(store_.size(), kParticle);
+  auto& cost = phase_costs_;
+  cost.assign(store_.size(), kParticle);
   const auto& pairs = list_.pairs;
   const bool have_reference = reference_.size() == store_.size();
   for (std::size_t p = 0; p < pairs.size(); ++p) {
@@ -40,7 +41,6 @@ std::vector<double> Simulation::phase_one_costs() const {
         have_reference && (reference_[a] - reference_[b]).squaredNorm() < touch * touch;
     cost[lower_index(pairs[p])] += kPair + (touching ? kTouching : 0.0);
   }
-  return cost;
 }
 
 void Simulation::partition_pairs() {
@@ -61,8 +61,9 @@ void Simulation::partition_pairs() {
   pt.first_pair[0] = 0;
   // Equal estimated work per part (listed and touching pairs, phase_one_costs):
   // part t starts at the first particle where the running cost reaches t/parts.
-  std::vector<double> cost;
-  if (parts > 1 && sorted) cost = phase_one_costs();
+  phase_costs_.clear();
+  if (parts > 1 && sorted) phase_one_costs();
+  const auto& cost = phase_costs_;
   double total = 0.0;
   for (double c : cost) total += c;
   double running = 0.0;
@@ -136,10 +137,9 @@ void Simulation::forces_and_kick(double h) {
 }
 
 void Simulation::part_wall_forces(int part) {
-  auto& shared = buffers_[part].walls;
+  auto& loads = buffers_[part].walls;  // a line per wall (WallLoad): no false sharing
   if (walls_.empty()) return;
-  // Summed in a local copy: the parts' buffers may share cache lines.
-  std::vector<WallLoad> loads(walls_.size());
+  std::fill(loads.begin(), loads.end(), WallLoad{});
   const std::uint32_t end = partition_.first_index[part + 1];
   // A grain at a wall reads its slots (kWallSlots × 104 bytes, mostly not in
   // cache): their first line is asked for a few grains ahead.
@@ -155,7 +155,6 @@ void Simulation::part_wall_forces(int part) {
     if (may_skip && far_walls_[i] == all_far && slot_count_[i] == 0) continue;
     wall_forces(i, loads.data());
   }
-  std::copy(loads.begin(), loads.end(), shared.begin());
 }
 
 void Simulation::expire_far_walls() {

@@ -53,8 +53,8 @@ void NeighborGrid::sort(ParticleStore& store, double cell_size) {
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(n);
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   store.reorder(order_);
 }
 
@@ -113,11 +113,11 @@ void HistoryCarrier::save(const ParticleStore& store, const PairList& list) {
     if (list.holds_state[p]) ++row_start_[store.id[list.pairs[p][0]] + 1];
   for (std::uint32_t r = 0; r < ids; ++r) row_start_[r + 1] += row_start_[r];
   saved_.resize(row_start_[ids]);
-  std::vector<std::uint32_t> fill(row_start_.begin(), row_start_.end() - 1);
+  fill_.assign(row_start_.begin(), row_start_.end() - 1);
   for (std::size_t p = 0; p < list.size(); ++p) {
     if (!list.holds_state[p]) continue;
     const auto [a, b] = list.pairs[p];  // id[a] < id[b] (build_pairs)
-    saved_[fill[store.id[a]]++] = {store.id[b], list.history[p]};
+    saved_[fill_[store.id[a]]++] = {store.id[b], list.history[p]};
   }
 }
 

@@ -40,6 +40,7 @@ class NeighborGrid {
   std::vector<std::uint32_t> cell_start_;  // per cell, first particle; size cells + 1
   std::vector<std::uint32_t> cell_of_;     // per particle (before sort: scratch)
   std::vector<std::uint32_t> order_;
+  std::vector<std::uint32_t> fill_;  // counting-sort scratch, kept between rebuilds
   std::vector<std::vector<std::array<std::uint32_t, 2>>> thread_pairs_;
 
   std::int64_t cell_index(const Vec3& x) const;
@@ -63,6 +64,7 @@ class HistoryCarrier {
   };
   std::vector<std::uint32_t> row_start_;  // per lower id, its first entry; size ids + 1
   std::vector<Entry> saved_;
+  std::vector<std::uint32_t> fill_;  // scratch, kept: no allocation per rebuild
 };
 
 }  // namespace wetmix::core

@@ -54,7 +54,9 @@ struct WallSlot {
 };
 
 // Force and torque (about the world origin) the particles exert on one wall.
-struct WallLoad {
+// A cache line each: every part sums its own loads (ThreadBuffers::walls), and
+// two parts' arrays never share a line.
+struct alignas(64) WallLoad {
   Vec3 force = Vec3::Zero();
   Vec3 torque = Vec3::Zero();
 };
@@ -186,8 +188,9 @@ class Simulation {
   // (order may be shorter than the particle count: the rest are dropped).
   void move_wall_slots(const std::vector<std::uint32_t>& order);
   void partition_pairs();
-  std::vector<double> phase_one_costs() const;  // per particle, for partition_pairs
-  void expire_far_walls();                      // clears the bits of walls whose epoch changed
+  void phase_one_costs();            // per particle into phase_costs_, for partition_pairs
+  std::vector<double> phase_costs_;  // kept between rebuilds (no allocation)
+  void expire_far_walls();           // clears the bits of walls whose epoch changed
   // Forces at the current positions, then (h > 0) the closing half kick; throws
   // InstabilityError when a particle's state went wrong.
   void forces_and_kick(double h);

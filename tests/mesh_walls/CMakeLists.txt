@@ -5,3 +5,9 @@ wetmix_test(test_mesh_walls
           test_history.cpp test_mesh_wall_unit.cpp test_triangle_cache.cpp
   LIBS wetmix_core
   LABELS mesh_walls)
+
+# Separate executable: it replaces the global operator new to count allocations.
+wetmix_test(test_step_allocation
+  SOURCES test_step_allocation.cpp
+  LIBS wetmix_core
+  LABELS mesh_walls)
