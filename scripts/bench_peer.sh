@@ -3,13 +3,19 @@
 # the same prepared state (bench/bench_state.hpp), meshes, materials, Hertz + history + CDT
 # rolling friction, time step and skin; 1 and 2 threads (wetmix) / MPI ranks (LIGGGHTS).
 # Usage: scripts/bench_peer.sh [steps=2000]   WETMIX_BUILD=build dir (default build)
-# Needs liggghts and mpirun (scripts/setup.sh --with-peer). Prints, per code and thread count,
-# particle-steps per wall second and per CPU second (rank 0 / all threads), and the ratios.
+#        REPEAT=n (default 3): rounds, each running wetmix and LIGGGHTS back to back at 1 and
+#        at 2 threads/ranks, so that both codes see the same machine load.
+# Needs liggghts and mpirun (scripts/setup.sh --with-peer). Prints every run's particle-steps
+# per wall second and per CPU second (rank 0 / all threads), then per thread count the best
+# and the median run of each code and their ratios. On a shared (virtual) machine the same
+# binary's time swings by up to 50 % between minutes: the best of interleaved runs is the
+# figure to quote, the median shows the spread (docs/performance.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${WETMIX_BUILD:-build}
 steps=${1:-2000}
 warmup=${WARMUP:-200}
+repeat=${REPEAT:-3}
 work=$build/bench_peer
 states=$build/bench_states
 mkdir -p "$work" "$states"
@@ -18,6 +24,7 @@ bench=$build/bench/wetmix_bench_case
 for tool in "$bench" liggghts mpirun; do
   command -v "$tool" > /dev/null || { echo "scripts/bench_peer.sh: $tool missing" >&2; exit 2; }
 done
+[[ $repeat =~ ^[1-9][0-9]*$ ]] || { echo "scripts/bench_peer.sh: REPEAT=$repeat" >&2; exit 2; }
 uptime
 
 # The state of scripts/bench.sh (the shipped physics on a shortened timeline), timed with the
@@ -26,16 +33,20 @@ timeline=(--set fill.sand.start=0.06 --set bodies.shaft.motion.0.start=0.2)
 peer=(--time-set model.rolling_friction.model=cdt
   --time-set interactions.sand-sand.restitution=0.051
   --time-set interactions.sand-wall.restitution=0.051)
-"$bench" cases/mixer/case.toml --label mixer_cdt --state "$states/mixer.data" --until 0.35 \
-  "${timeline[@]}" "${peer[@]}" --steps "$steps" --warmup "$warmup" --threads 1,2 \
-  --export-meshes "$work/meshes" | tee "$work/wetmix.txt"
-
-field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< "$2"; }
-dt=$(field dt "$(sed -n 1p "$work/wetmix.txt")")
 skin=0.0015  # the case's default skin, 0.3 × the smallest diameter (docs/case-format.md)
 period=1.25  # 48 rpm
+field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< "$2"; }
+: > "$work/wetmix.txt"
+: > "$work/liggghts.txt"
 
-for ranks in 1 2; do
+run_wetmix() {  # threads [steps warmup]; the first call also prepares the state
+  "$bench" cases/mixer/case.toml --label mixer_cdt --state "$states/mixer.data" --until 0.35 \
+    "${timeline[@]}" "${peer[@]}" --steps "${2:-$steps}" --warmup "${3:-$warmup}" --threads "$1" \
+    --export-meshes "$work/meshes" | tee -a "$work/wetmix.txt"
+}
+
+run_liggghts() {  # ranks
+  local ranks=$1 load loop seconds atoms cpu rate
   load=$(cut -d' ' -f1 /proc/loadavg)
   rm -f "$work/cpu_$ranks.txt"
   mpirun --allow-run-as-root --oversubscribe -np "$ranks" liggghts -in bench/peer/mixer.in \
@@ -50,11 +61,34 @@ for ranks in 1 2; do
   cpu=$(awk 'NR == 1 {a = $1} NR == 2 {printf "%.3f", $1 - a}' "$work/cpu_$ranks.txt")
   rate=$(awk -v a="$atoms" -v n="$steps" -v s="$seconds" 'BEGIN{printf "%.3e", a*n/s}')
   echo "bench=mixer_cdt code=liggghts particles=$atoms ranks=$ranks dt=$dt steps=$steps" \
-    "load=$load wall_s=$seconds cpu_s_rank0=$cpu particle_steps_per_s=$rate" |
+    "load=$load wall_s=$seconds cpu_s=$cpu particle_steps_per_s=$rate" |
     tee -a "$work/liggghts.txt"
-  ours=$(sed -n "${ranks}p" "$work/wetmix.txt")
-  awk -v a="$(field particle_steps_per_s "$ours")" -v b="$rate" -v n="$ranks" \
-    -v ca="$(field cpu_s "$ours")" -v cb="$cpu" \
-    'BEGIN { printf "ratio wetmix/liggghts at %d thread(s)/rank(s): %.2f by wall time", n, a / b;
-             if (n == 1) printf ", %.2f by CPU time", cb / ca; printf "\n" }'
+}
+
+# A first, untimed run prepares the state and the meshes and tells the time step.
+dt=$(field dt "$(run_wetmix 1 20 0 | tail -1)")
+: > "$work/wetmix.txt"
+for ((r = 1; r <= repeat; ++r)); do
+  for n in 1 2; do
+    run_wetmix "$n"
+    run_liggghts "$n"
+  done
+done
+
+# Per thread count: the best (shortest wall time) and the median run of each code.
+summary() {  # file key n -> "best_rate median_rate best_cpu"
+  grep " $2=$3 " "$1" | awk '{ for (k = 1; k <= NF; ++k) { split($k, kv, "=");
+      if (kv[1] == "wall_s") w = kv[2]; if (kv[1] == "cpu_s") c = kv[2];
+      if (kv[1] == "particle_steps_per_s") p = kv[2] } print w, c, p }' |
+    sort -g | awk '{ w[NR] = $1; c[NR] = $2; p[NR] = $3 }
+      END { m = int((NR + 1) / 2); printf "%s %s %s %s\n", p[1], p[m], c[1], NR }'
+}
+for n in 1 2; do
+  read -r wb wm wc nw <<< "$(summary "$work/wetmix.txt" threads "$n")"
+  read -r lb lm lc nl <<< "$(summary "$work/liggghts.txt" ranks "$n")"
+  awk -v n="$n" -v wb="$wb" -v wm="$wm" -v lb="$lb" -v lm="$lm" -v wc="$wc" -v lc="$lc" \
+    -v runs="$nw" 'BEGIN {
+      printf "%d thread(s)/rank(s), %d runs each: wetmix best %.3e median %.3e, liggghts best %.3e median %.3e particle-steps/s\n", n, runs, wb, wm, lb, lm;
+      printf "ratio wetmix/liggghts at %d thread(s)/rank(s): %.2f best vs best, %.2f median vs median", n, wb / lb, wm / lm;
+      if (n == 1) printf ", %.2f by CPU time of the best runs", lc / wc; printf "\n" }'
 done
