@@ -15,7 +15,10 @@ wetmix_test(geometry_tests
   LABELS unit geometry)
 
 # Separate executable: it replaces the global operator new to count allocations.
-wetmix_test(geometry_allocation_tests
-  SOURCES test_allocation.cpp
-  LIBS wetmix_geometry
-  LABELS unit geometry)
+# ThreadSanitizer defines operator new itself (and counts nothing we could check).
+if(NOT WETMIX_TSAN)
+  wetmix_test(geometry_allocation_tests
+    SOURCES test_allocation.cpp
+    LIBS wetmix_geometry
+    LABELS unit geometry)
+endif()

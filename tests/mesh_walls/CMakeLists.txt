@@ -7,7 +7,10 @@ wetmix_test(test_mesh_walls
   LABELS mesh_walls)
 
 # Separate executable: it replaces the global operator new to count allocations.
-wetmix_test(test_step_allocation
-  SOURCES test_step_allocation.cpp
-  LIBS wetmix_core
-  LABELS mesh_walls)
+# ThreadSanitizer defines operator new itself (and counts nothing we could check).
+if(NOT WETMIX_TSAN)
+  wetmix_test(test_step_allocation
+    SOURCES test_step_allocation.cpp
+    LIBS wetmix_core
+    LABELS mesh_walls)
+endif()
