@@ -91,7 +91,33 @@ void Simulation::partition_pairs() {
     b.rolling.resize(spill);
     b.resistance.resize(spill);
   }
+  split_kicks();
   pt.valid = true;
+}
+
+// A particle costs phase 2 one kick plus one add per part that spilled shares
+// to it; the spill ranges lie just above the part boundaries (a fifth of the
+// mixer's particles on two threads), so equal particle counts left the thread
+// above a boundary with most of them. Which thread adds a share does not change
+// the order in which a particle receives them (add_spills): the split is free.
+void Simulation::split_kicks() {
+  auto& pt = partition_;
+  const int parts = config_.threads;
+  const auto n = static_cast<std::uint32_t>(store_.size());
+  std::uint64_t total = n;
+  for (int u = 0; u < parts; ++u) total += pt.spill_end[u] - pt.first_index[u + 1];
+  pt.kick_first.assign(parts + 1, n);
+  pt.kick_first[0] = 0;
+  std::uint64_t running = 0;
+  std::uint32_t i = 0;
+  for (int t = 1; t < parts; ++t) {
+    const std::uint64_t target = total * t / parts;
+    for (; i < n && running < target; ++i) {
+      running += 1;
+      for (int u = 0; u < parts; ++u) running += pt.first_index[u + 1] <= i && i < pt.spill_end[u];
+    }
+    pt.kick_first[t] = i;
+  }
 }
 
 void Simulation::forces_and_kick(double h) {
@@ -118,8 +144,13 @@ void Simulation::forces_and_kick(double h) {
     // Phase 2, equal particle counts per thread (the kick costs the same for
     // every particle): the spilled shares, then the closing half kick. Each
     // particle is written by one thread only; the parts are all complete.
-    const std::uint32_t lo = static_cast<std::uint32_t>(std::uint64_t{n} * thread / stride);
-    const std::uint32_t hi = static_cast<std::uint32_t>(std::uint64_t{n} * (thread + 1) / stride);
+    // Else (fewer threads than parts) equal counts for the threads we got.
+    const bool split = stride == parts && partition_.kick_first.back() == n;
+    const std::uint32_t lo = split ? partition_.kick_first[thread]
+                                   : static_cast<std::uint32_t>(std::uint64_t{n} * thread / stride);
+    const std::uint32_t hi =
+        split ? partition_.kick_first[thread + 1]
+              : static_cast<std::uint32_t>(std::uint64_t{n} * (thread + 1) / stride);
     add_spills(lo, hi);
     for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {
       kick(i, h);

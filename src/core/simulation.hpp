@@ -158,6 +158,9 @@ class Simulation {
   // equalises an estimate of the pair work (phase_one_costs).
   struct Partition {
     std::vector<std::uint32_t> first_index, spill_end;
+    // Phase 2: thread t adds the spills and closes the kick of [kick_first[t],
+    // kick_first[t+1]), equal counts of kicks plus spilled shares (split_kicks).
+    std::vector<std::uint32_t> kick_first;
     std::vector<std::size_t> first_pair;
     bool valid = false;
   };
@@ -188,6 +191,7 @@ class Simulation {
   // (order may be shorter than the particle count: the rest are dropped).
   void move_wall_slots(const std::vector<std::uint32_t>& order);
   void partition_pairs();
+  void split_kicks();                // partition_.kick_first from the parts' spill ranges
   void phase_one_costs();            // per particle into phase_costs_, for partition_pairs
   std::vector<double> phase_costs_;  // kept between rebuilds (no allocation)
   void expire_far_walls();           // clears the bits of walls whose epoch changed
