@@ -1,30 +1,11 @@
 // A query that reuses its output vector allocates nothing once the thread's
 // scratch has grown. Counted by replacing the global operator new in this
-// test executable only.
+// test executable (tests/allocation_counter.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "../allocation_counter.hpp"
 #include "geometry/mesh_generators.hpp"
 #include "geometry/mesh_scene.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace wg = wetmix::geometry;
 using Eigen::Vector3d;
@@ -39,8 +20,8 @@ TEST(Allocation, RepeatedQueriesDoNotAllocate) {
     }
   };
   sweep();  // grows the scratch and `out` to their largest size
-  const long before = allocations.load();
+  const long before = wetmix::testing::allocation_count.load();
   sweep();
-  EXPECT_EQ(allocations.load() - before, 0);
+  EXPECT_EQ(wetmix::testing::allocation_count.load() - before, 0);
   EXPECT_FALSE(out.empty());
 }

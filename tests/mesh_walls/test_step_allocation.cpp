@@ -1,48 +1,17 @@
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 // A step that does not rebuild the neighbour list allocates nothing (issue 9:
 // "no allocation in the step loop"): grains stirred by a turning blade in a
 // closed box, over a floor plane, through the SIMD pair batch and through the
 // one-contact path, on one and on two threads. Counted by replacing the global
-// operator new in this test executable only (geometry/test_allocation.cpp does
-// the same for the mesh queries). A rebuild may grow a list past its largest
-// size so far: steps with a rebuild are counted apart and only reported (here
-// a few allocations in 29 rebuilds, while the bed still settles).
+// operator new in this test executable (tests/allocation_counter.hpp). A
+// rebuild may grow a list past its largest size so far: steps with a rebuild
+// are counted apart and only reported (here a few allocations in 29 rebuilds,
+// while the bed still settles).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
+#include "../allocation_counter.hpp"
 #include "mesh_wall_fixture.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  ++allocations;
-  const auto a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
 
 using namespace wetmix;
 using namespace wetmix::testing;
@@ -63,12 +32,7 @@ core::Simulation stirred_box(int threads, bool batched) {
   cfg.threads = threads;
   cfg.batched_contacts = batched;
   core::Simulation run(base.materials(), base.pair_table(), cfg);
-  run.add_wall(mesh_wall(geometry::make_box(Vec3(-0.05, -0.05, -0.05), Vec3(0.05, 0.05, 0.05),
-                                            geometry::NormalDirection::Inward)));
-  geometry::MotionTimeline spin;
-  spin.add(geometry::Rotate{.axis = Vec3::UnitZ(), .angular_speed = 30.0});
-  run.add_wall(
-      mesh_wall(geometry::make_box(Vec3(-0.04, -0.003, -0.05), Vec3(0.04, 0.003, -0.02)), spin));
+  add_stirred_box(run);
   // A floor under the box that no grain reaches: asked, proven far, skipped.
   run.add_wall(plane_wall(Vec3(0, 0, -0.2), Vec3::UnitZ()));
   // Grains on a lattice 0.01 mm apart resting on the box's floor, none inside
@@ -88,9 +52,9 @@ Counted count_steps(core::Simulation& run, int warmup, int steps) {
   Counted c;
   for (int s = 0; s < steps; ++s) {
     const std::uint64_t rebuilds = run.rebuild_count();
-    const long before = allocations.load();
+    const long before = allocation_count.load();
     run.step();
-    const long made = allocations.load() - before;
+    const long made = allocation_count.load() - before;
     if (run.rebuild_count() == rebuilds)
       ++c.quiet_steps, c.quiet_allocations += made;
     else

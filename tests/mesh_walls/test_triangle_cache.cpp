@@ -28,12 +28,7 @@ Outcome stir(bool cache, int threads) {
   core::SimulationConfig cfg = base.config();
   cfg.threads = threads;
   core::Simulation run(base.materials(), base.pair_table(), cfg);
-  run.add_wall(mesh_wall(geometry::make_box(Vec3(-0.05, -0.05, -0.05), Vec3(0.05, 0.05, 0.05),
-                                            geometry::NormalDirection::Inward)));
-  geometry::MotionTimeline spin;
-  spin.add(geometry::Rotate{.axis = Vec3::UnitZ(), .angular_speed = 30.0});
-  run.add_wall(
-      mesh_wall(geometry::make_box(Vec3(-0.04, -0.003, -0.05), Vec3(0.04, 0.003, -0.02)), spin));
+  add_stirred_box(run);
   for (const auto& w : run.walls()) dynamic_cast<core::MeshWall&>(*w).use_triangle_cache(cache);
   // Grains on a loose lattice above the blade, thrown down onto it.
   for (int k = 0; k < 300; ++k) {
