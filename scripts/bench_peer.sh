@@ -4,7 +4,8 @@
 # rolling friction, time step and skin; 1 and 2 threads (wetmix) / MPI ranks (LIGGGHTS).
 # Usage: scripts/bench_peer.sh [steps=2000]   WETMIX_BUILD=build dir (default build)
 #        REPEAT=n (default 3): rounds, each running wetmix and LIGGGHTS back to back at 1 and
-#        at 2 threads/ranks, so that both codes see the same machine load.
+#        at 2 threads/ranks, so that both codes see the same machine load (the "median" of an
+#        even count is the lower middle run).
 # Needs liggghts and mpirun (scripts/setup.sh --with-peer). Prints every run's particle-steps
 # per wall second and per CPU second (rank 0 / all threads), then per thread count the best
 # and the median run of each code and their ratios. On a shared (virtual) machine the same
