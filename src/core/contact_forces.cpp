@@ -141,10 +141,10 @@ void Simulation::forces_and_kick(double h) {
       part_wall_forces(t);
     }
 #pragma omp barrier
-    // Phase 2, equal particle counts per thread (the kick costs the same for
-    // every particle): the spilled shares, then the closing half kick. Each
-    // particle is written by one thread only; the parts are all complete.
-    // Else (fewer threads than parts) equal counts for the threads we got.
+    // Phase 2, per thread a range of equal kicks plus spilled shares
+    // (split_kicks; equal counts if the runtime gave fewer threads than parts):
+    // the spilled shares, then the closing half kick. Each particle is written
+    // by one thread only; the parts are all complete.
     const bool split = stride == parts && partition_.kick_first.back() == n;
     const std::uint32_t lo = split ? partition_.kick_first[thread]
                                    : static_cast<std::uint32_t>(std::uint64_t{n} * thread / stride);

@@ -170,6 +170,7 @@ class Simulation {
     std::vector<WallLoad> walls;
   };
   Partition partition_;
+  std::vector<double> phase_costs_;  // phase_one_costs, kept between rebuilds (no allocation)
   std::vector<ThreadBuffers> buffers_;
   // Per material pair (a × count + b) the batch's constants; batchable_ when
   // every pair is Hertz–Mindlin with at most type A or CDT rolling friction.
@@ -191,10 +192,9 @@ class Simulation {
   // (order may be shorter than the particle count: the rest are dropped).
   void move_wall_slots(const std::vector<std::uint32_t>& order);
   void partition_pairs();
-  void split_kicks();                // partition_.kick_first from the parts' spill ranges
-  void phase_one_costs();            // per particle into phase_costs_, for partition_pairs
-  std::vector<double> phase_costs_;  // kept between rebuilds (no allocation)
-  void expire_far_walls();           // clears the bits of walls whose epoch changed
+  void split_kicks();       // partition_.kick_first from the parts' spill ranges
+  void phase_one_costs();   // per particle into phase_costs_, for partition_pairs
+  void expire_far_walls();  // clears the bits of walls whose epoch changed
   // Forces at the current positions, then (h > 0) the closing half kick; throws
   // InstabilityError when a particle's state went wrong.
   void forces_and_kick(double h);
