@@ -48,11 +48,12 @@ void Simulation::partition_pairs() {
   const auto n = static_cast<std::uint32_t>(store_.size());
   const auto& pairs = list_.pairs;
   const std::size_t count = pairs.size();
-  // The build lists pairs by increasing lower index; a list in another order
-  // (none is written today) runs as one part, still correct.
+  // The build lists pairs in blocks of PairList::kBlock lower indices, in block
+  // order; a list in another order (none is written today) runs as one part,
+  // still correct.
   bool sorted = true;
   for (std::size_t p = 1; p < count && sorted; ++p)
-    sorted = lower_index(pairs[p - 1]) <= lower_index(pairs[p]);
+    sorted = PairList::block_of(pairs[p - 1]) <= PairList::block_of(pairs[p]);
   auto& pt = partition_;
   pt.first_index.assign(parts + 1, n);
   pt.first_pair.assign(parts + 1, count);
@@ -60,7 +61,8 @@ void Simulation::partition_pairs() {
   pt.first_index[0] = 0;
   pt.first_pair[0] = 0;
   // Equal estimated work per part (listed and touching pairs, phase_one_costs):
-  // part t starts at the first particle where the running cost reaches t/parts.
+  // part t starts at the first block where the running cost reaches t/parts
+  // (whole blocks, so that each block's pairs lie in one part).
   phase_costs_.clear();
   if (parts > 1 && sorted) phase_one_costs();
   const auto& cost = phase_costs_;
@@ -71,13 +73,18 @@ void Simulation::partition_pairs() {
   for (int t = 1; t < parts && sorted; ++t) {
     const double target = total * t / parts;
     while (i < n && running + cost[i] <= target) running += cost[i++];
+    for (; i < n && i % PairList::kBlock != 0; ++i) running += cost[i];
     const std::uint32_t first = std::max(i, pt.first_index[t - 1]);
     pt.first_index[t] = first;
+    const std::uint32_t block = first / PairList::kBlock;
     auto begin = pairs.begin() + static_cast<std::ptrdiff_t>(pt.first_pair[t - 1]);
-    pt.first_pair[t] = static_cast<std::size_t>(
-        std::lower_bound(begin, pairs.end(), first,
-                         [](const auto& pr, std::uint32_t k) { return lower_index(pr) < k; }) -
-        pairs.begin());
+    pt.first_pair[t] =
+        first >= n ? count
+                   : static_cast<std::size_t>(std::lower_bound(begin, pairs.end(), block,
+                                                               [](const auto& pr, std::uint32_t k) {
+                                                                 return PairList::block_of(pr) < k;
+                                                               }) -
+                                              pairs.begin());
   }
   for (int t = 0; t < parts; ++t) {
     std::uint32_t end = pt.first_index[t + 1];

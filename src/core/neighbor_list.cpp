@@ -61,36 +61,23 @@ void NeighborGrid::sort(ParticleStore& store, double cell_size) {
 void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int threads,
                                PairList& out) {
   const std::size_t n = store.size();
+  const std::size_t blocks = (n + PairList::kBlock - 1) / PairList::kBlock;
   thread_pairs_.resize(threads);
+  thread_apart_.resize(threads);
 #pragma omp parallel num_threads(threads)
   {
-    auto& mine = thread_pairs_[omp_get_thread_num()];
+    // Whole blocks per thread, in order: the list does not depend on the thread count.
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto count = static_cast<std::size_t>(omp_get_num_threads());
+    auto& mine = thread_pairs_[t];
+    auto& apart = thread_apart_[t];
     mine.clear();
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec3& xi = store.position[i];
-      const double ri = store.radius[i];
-      const std::int64_t c = cell_index(xi);
-      const std::int64_t cx = c % dims_[0], cy = (c / dims_[0]) % dims_[1],
-                         cz = c / (dims_[0] * dims_[1]);
-      for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, dims_[2] - 1);
-           ++z)
-        for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0);
-             y <= std::min(cy + 1, dims_[1] - 1); ++y) {
-          const std::int64_t row = (z * dims_[1] + y) * dims_[0];
-          const std::int64_t x0 = std::max<std::int64_t>(cx - 1, 0),
-                             x1 = std::min(cx + 1, dims_[0] - 1);
-          // Cells x0..x1 of a row are contiguous in the sorted arrays.
-          const std::uint32_t begin =
-              std::max<std::uint32_t>(cell_start_[row + x0], static_cast<std::uint32_t>(i + 1));
-          const std::uint32_t end = cell_start_[row + x1 + 1];
-          for (std::uint32_t j = begin; j < end; ++j) {
-            const double cut = ri + store.radius[j] + extra;
-            if ((store.position[j] - xi).squaredNorm() >= cut * cut) continue;
-            const auto a = static_cast<std::uint32_t>(i);
-            mine.push_back(store.id[a] < store.id[j] ? std::array{a, j} : std::array{j, a});
-          }
-        }
+    for (std::size_t b = blocks * t / count; b < blocks * (t + 1) / count; ++b) {
+      apart.clear();
+      const std::size_t end = std::min(n, (b + 1) * PairList::kBlock);
+      for (std::size_t i = b * PairList::kBlock; i < end; ++i)
+        list_neighbours(store, extra, i, mine, apart);
+      mine.insert(mine.end(), apart.begin(), apart.end());
     }
   }
   std::size_t total = 0;
@@ -102,6 +89,34 @@ void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int thr
   std::size_t k = 0;
   for (const auto& t : thread_pairs_)
     for (const auto& p : t) out.pairs[k++] = p;
+}
+
+void NeighborGrid::list_neighbours(const ParticleStore& store, double extra, std::size_t i,
+                                   Pairs& touching, Pairs& apart) const {
+  const Vec3& xi = store.position[i];
+  const double ri = store.radius[i];
+  const std::int64_t c = cell_index(xi);
+  const std::int64_t cx = c % dims_[0], cy = (c / dims_[0]) % dims_[1],
+                     cz = c / (dims_[0] * dims_[1]);
+  for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, dims_[2] - 1); ++z)
+    for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, dims_[1] - 1);
+         ++y) {
+      const std::int64_t row = (z * dims_[1] + y) * dims_[0];
+      const std::int64_t x0 = std::max<std::int64_t>(cx - 1, 0),
+                         x1 = std::min(cx + 1, dims_[0] - 1);
+      // Cells x0..x1 of a row are contiguous in the sorted arrays.
+      const std::uint32_t begin =
+          std::max<std::uint32_t>(cell_start_[row + x0], static_cast<std::uint32_t>(i + 1));
+      const std::uint32_t end = cell_start_[row + x1 + 1];
+      for (std::uint32_t j = begin; j < end; ++j) {
+        const double touch = ri + store.radius[j], cut = touch + extra;
+        const double d2 = (store.position[j] - xi).squaredNorm();
+        if (d2 >= cut * cut) continue;
+        const auto a = static_cast<std::uint32_t>(i);
+        (d2 < touch * touch ? touching : apart)
+            .push_back(store.id[a] < store.id[j] ? std::array{a, j} : std::array{j, a});
+      }
+    }
 }
 
 void HistoryCarrier::save(const ParticleStore& store, const PairList& list) {

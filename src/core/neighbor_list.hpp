@@ -4,6 +4,7 @@
 // keeps its sign whatever the array order.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -14,6 +15,15 @@
 namespace wetmix::core {
 
 struct PairList {
+  // The pairs come in blocks of kBlock consecutive lower indices, in block order;
+  // within a block those touching at the build come first, then the others (each
+  // group by lower index). Contacts last many steps, so the force loop's "touching?"
+  // branch then changes a few times per block instead of at a quarter of the pairs.
+  static constexpr std::uint32_t kBlock = 64;
+  static std::uint32_t block_of(const std::array<std::uint32_t, 2>& pair) {
+    return std::min(pair[0], pair[1]) / kBlock;
+  }
+
   std::vector<std::array<std::uint32_t, 2>> pairs;  // indices, id[first] < id[second]
   std::vector<models::Effects::States> history;     // per pair
   std::vector<std::uint8_t> holds_state;            // touching or bonded last step
@@ -28,22 +38,27 @@ class NeighborGrid {
   // permutation: new index k holds old index order()[k].
   void sort(ParticleStore& store, double cell_size);
   // Lists all pairs with |xi − xj| < Ri + Rj + extra (cell_size of the last
-  // sort must be ≥ 2 R_max + extra). History and holds_state are only sized,
+  // sort must be ≥ 2 R_max + extra), in PairList's block order (the same for any
+  // thread count). History and holds_state are only sized,
   // their values left for the caller (HistoryCarrier::restore sets them all).
   void build_pairs(const ParticleStore& store, double extra, int threads, PairList& out);
   const std::vector<std::uint32_t>& order() const { return order_; }
 
  private:
+  using Pairs = std::vector<std::array<std::uint32_t, 2>>;
   Vec3 origin_ = Vec3::Zero();
   double cell_ = 1.0;
   std::array<std::int64_t, 3> dims_{1, 1, 1};
   std::vector<std::uint32_t> cell_start_;  // per cell, first particle; size cells + 1
   std::vector<std::uint32_t> cell_of_;     // per particle (before sort: scratch)
   std::vector<std::uint32_t> order_;
-  std::vector<std::uint32_t> fill_;  // counting-sort scratch, kept between rebuilds
-  std::vector<std::vector<std::array<std::uint32_t, 2>>> thread_pairs_;
+  std::vector<std::uint32_t> fill_;                 // counting-sort scratch, kept between rebuilds
+  std::vector<Pairs> thread_pairs_, thread_apart_;  // per thread, kept between rebuilds
 
   std::int64_t cell_index(const Vec3& x) const;
+  // The pairs (i, j > i) of particle i, into `touching` or `apart` by the distance now.
+  void list_neighbours(const ParticleStore& store, double extra, std::size_t i, Pairs& touching,
+                       Pairs& apart) const;
 };
 
 // Carries contact history across a rebuild, keyed by the particles' ids: the

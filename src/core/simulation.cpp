@@ -185,9 +185,10 @@ void Simulation::kick(std::size_t i, double h) {
   // u = d/|d| and ω·u < 0, a change |d| > −ω·u only removes ω's component along u.
   // Multiplied through by |d| (no square root): ω·d < 0 and |d|² > −ω·d, then
   // ω −= (ω·d/|d|²) d.
-  // Without branches (whether the torque stops the spin varies from particle to
-  // particle and mispredicted): ω + f d with f = −ω·d/|d|² when it stops, else
-  // 1, which is ω + d, and ω itself when no CDT torque acts (d = 0).
+  // One update for both cases: ω + f d with f = −ω·d/|d|² when it stops, else
+  // 1, which is ω + d, and ω itself when no CDT torque acts (d = 0). GCC still
+  // branches around the division; a bit-mask select without branches measured
+  // the same (docs/performance.md, round 7).
   const Vec3 d = h * s.inv_inertia[i] * s.rolling_torque[i];
   const double dn2 = d.squaredNorm();  // 0 unless CDT acts
   const double along = w.dot(d);       // |d| (ω·u)

@@ -150,7 +150,8 @@ class Simulation {
   // The work of one step split into `threads` parts: part t owns the particle
   // indices [first_index[t], first_index[t+1]) and the pairs
   // [first_pair[t], first_pair[t+1]), those whose lower index it owns (the
-  // list is built in order of the lower index, neighbor_list.hpp). A pair's
+  // list is built in blocks of lower indices, in block order, and the parts own
+  // whole blocks: PairList::kBlock, neighbor_list.hpp). A pair's
   // other particle may belong to a later part: that share goes to the part's
   // spill buffer over [first_index[t+1], spill_end[t]), added after the pair
   // and wall loops of all parts (one barrier) by the thread that kicks the

@@ -2,8 +2,9 @@
 // once, oriented lower id first, and no other pair is; for a bidisperse cloud like the mixer's
 // (5 mm sand, 12 mm pebbles), clustered and with a stray grain far away (the grid's cell count is
 // bounded), on one and two threads. The history carrier hands each pair's state to the same two
-// ids after the particles are reordered. The pairs come ordered by lower index (the force
-// loop's partition needs it).
+// ids after the particles are reordered. The pairs come in blocks of PairList::kBlock lower
+// indices, in block order (the force loop's partition needs it), the pairs touching at the build
+// first within each block, each group by lower index; the same list on any thread count.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -53,13 +54,29 @@ void expect_exact_list(bool stray, int threads, double cell_radius) {
   core::PairList list;
   grid.build_pairs(s, extra, threads, list);
   std::set<IdPair> listed;
-  std::uint32_t last_lower = 0;
+  std::uint32_t block = 0, last_lower = 0;
+  bool touching = true;
+  std::size_t touching_count = 0;
   for (const auto& [a, b] : list.pairs) {
-    ASSERT_GE(std::min(a, b), last_lower) << "pairs not ordered by lower index";
-    last_lower = std::min(a, b);
+    const std::uint32_t lower = std::min(a, b);
+    ASSERT_GE(lower / core::PairList::kBlock, block) << "blocks out of order";
+    if (lower / core::PairList::kBlock > block)
+      block = lower / core::PairList::kBlock, touching = true, last_lower = 0;
+    const double r = s.radius[a] + s.radius[b];
+    const bool now = (s.position[a] - s.position[b]).squaredNorm() < r * r;
+    ASSERT_TRUE(touching || !now) << "a touching pair after the block's apart ones";
+    if (touching && !now) touching = false, last_lower = 0;
+    ASSERT_GE(lower, last_lower) << "a group not ordered by lower index";
+    last_lower = lower;
+    touching_count += now;
     ASSERT_LT(s.id[a], s.id[b]) << "pair not oriented lower id first";
     ASSERT_TRUE(listed.insert({s.id[a], s.id[b]}).second) << "pair listed twice";
   }
+  EXPECT_GT(touching_count, 100u);  // both groups are exercised
+  EXPECT_LT(touching_count + 100, list.size());
+  core::PairList other;
+  grid.build_pairs(s, extra, threads == 1 ? 2 : 1, other);
+  EXPECT_EQ(other.pairs, list.pairs) << "the list depends on the thread count";
   EXPECT_GT(expected.size(), 3000u);  // a dense cloud: the test has pairs to find
   EXPECT_EQ(listed, expected);
 }
