@@ -179,8 +179,9 @@ void Simulation::part_wall_forces(int part) {
   if (walls_.empty()) return;
   std::fill(loads.begin(), loads.end(), WallLoad{});
   const std::uint32_t end = partition_.first_index[part + 1];
-  // A grain at a wall reads its slots (kWallSlots × 104 bytes, mostly not in
-  // cache): their first line is asked for a few grains ahead.
+  // A grain at a wall reads its used slots (104 bytes each, mostly not in cache;
+  // their copy was 60 % of wall_forces with only the first line asked for): all
+  // of their lines are asked for a few grains ahead.
   constexpr std::uint32_t ahead = 8;
   // A grain every wall has proven far from (far_walls_, walls 0–31 only) and
   // without slots to clear has nothing to do here: most grains of a mixer.
@@ -188,11 +189,17 @@ void Simulation::part_wall_forces(int part) {
   const bool may_skip = wall_count <= 32;
   const std::uint32_t all_far = wall_count >= 32 ? ~0u : (1u << wall_count) - 1u;
   for (std::uint32_t i = partition_.first_index[part]; i < end; ++i) {
-    if (i + ahead < end && slot_count_[i + ahead] > 0)
-      __builtin_prefetch(&slots_[(i + ahead) * kWallSlots]);
+    if (i + ahead < end && slot_count_[i + ahead] > 0) prefetch_slots(i + ahead);
     if (may_skip && far_walls_[i] == all_far && slot_count_[i] == 0) continue;
     wall_forces(i, loads.data());
   }
+}
+
+void Simulation::prefetch_slots(std::uint32_t i) const {
+  const auto* first = reinterpret_cast<const char*>(&slots_[std::size_t{i} * kWallSlots]);
+  const std::size_t bytes = slot_count_[i] * sizeof(WallSlot);
+  for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(first + offset);
+  __builtin_prefetch(first + bytes - 1);  // the last line, when the slots straddle one more
 }
 
 void Simulation::expire_far_walls() {

@@ -219,6 +219,8 @@ class Simulation {
   void pair_forces_batched(int part);
   void prepare_batch();  // fills batch_constants_ and batchable_ from pairs_
   void part_wall_forces(int part);
+  // Asks for every cache line of i's used wall slots (i has at least one).
+  void prefetch_slots(std::uint32_t i) const;
   void add_spills(std::uint32_t lo, std::uint32_t hi);  // into particles [lo, hi)
   // The contacts of particle i with the walls (at most kWallSlots); updates far_walls_.
   int wall_hits(std::size_t i, WallHit* hits, int* hit_wall);
