@@ -5,7 +5,8 @@ set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
   libeigen3-dev libassimp-dev libembree-dev libosmesa6-dev libpng-dev libhdf5-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev gnuplot-nox
-  openmpi-bin libopenmpi-dev)
+  openmpi-bin libopenmpi-dev
+  python3-h5py xz-utils)  # scripts/thin_frames.py and long_run.sh: runs carried across sessions
 if [[ "${1:-}" == "--with-peer" ]]; then packages+=(liggghts); fi
 missing=()
 for p in "${packages[@]}"; do

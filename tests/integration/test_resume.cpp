@@ -88,6 +88,46 @@ TEST(Resume, SigkillAfterPeriodicCheckpointThenResumeEqualsUninterrupted) {
       "checkpoint.h5", SIGKILL, 30000);
 }
 
+// A run carried across sessions keeps only some of its frames (scripts/thin_frames.py, used by
+// scripts/long_run.sh): resumed from the thinned file it ends in the same state, and the frames
+// it appends follow the kept ones.
+TEST(Resume, ThinnedFramesThenResumeEqualsUninterrupted) {
+  const std::string sets =
+      " --quiet --threads 1 --set simulation.duration=0.5 --set fill.sand.start=0.05 "
+      "--set output.every=0.05 --set output.checkpoint_every=0.2 --set render.enabled=false";
+  const auto dir = scratch_dir("resume_thinned");
+  fs::create_directories(dir);
+  ASSERT_EQ(run_wetmix("run " + kCase + " --output '" + (dir / "full").string() + "'" + sets, dir)
+                .exit_code,
+            0);
+  interrupted_run(dir, sets, "checkpoint.h5", SIGTERM, 30000);  // past t = 0.2 s: 5 frames
+  ASSERT_FALSE(fs::exists(dir / "cut" / "summary.json")) << "the run ended before the signal";
+  const fs::path frames = dir / "cut" / "particles.h5";
+  const std::string thin =
+      "/usr/bin/python3 '" + (source_dir() / "scripts/thin_frames.py").string() + "' '" +
+      frames.string() + "' '" + (dir / "thin.h5").string() + "' --every 0.2 > /dev/null";
+  ASSERT_EQ(std::system(thin.c_str()), 0) << thin;
+  const std::size_t before = wetmix::io::FrameReader(dir / "cut").frame_count();
+  fs::rename(dir / "thin.h5", frames);
+  const std::size_t kept = wetmix::io::FrameReader(dir / "cut").frame_count();
+  ASSERT_LT(kept, before);
+  const auto r = run_wetmix(
+      "run " + kCase + " --output '" + (dir / "cut").string() + "' --resume" + sets, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const wetmix::io::FrameReader full(dir / "full"), cut(dir / "cut");
+  const auto a = full.read(full.frame_count() - 1), b = cut.read(cut.frame_count() - 1);
+  EXPECT_EQ(a.time, b.time);
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  for (std::size_t i = 0; i < a.positions.size(); ++i) {
+    ASSERT_EQ(a.positions[i], b.positions[i]) << "particle " << a.ids[i];
+    ASSERT_EQ(a.velocities[i], b.velocities[i]) << "particle " << a.ids[i];
+  }
+  // The frames dropped before the checkpoint are not written again: the thinned ones stay.
+  EXPECT_EQ(cut.frame_count(), full.frame_count() - (before - kept));
+  for (std::size_t k = 1; k < cut.frame_count(); ++k)
+    EXPECT_LT(cut.read(k - 1).time, cut.read(k).time);
+}
+
 // lost_particles = "remove": the ball thrown out of the domain is dropped and counted in
 // summary.json, and the count lives in the checkpoint (a resume of the finished run, which
 // starts from its final checkpoint, reports it again).
