@@ -20,6 +20,7 @@ work=${WETMIX_LONG_WORK:-/tmp/wetmix_long/$name}
 src=$work/src
 out=$work/out
 mkdir -p "$work" "$out"
+"$root/scripts/setup.sh"  # a fresh machine: the Debian packages, python3-h5py and xz included
 
 # The run's own wetmix, built once per machine from COMMIT.
 if [[ ! -x $src/build/wetmix ]]; then
