@@ -6,6 +6,7 @@
 #        REPEAT=n (default 3): rounds, each running wetmix and LIGGGHTS back to back at 1 and
 #        at 2 threads/ranks, so that both codes see the same machine load (the "median" of an
 #        even count is the lower middle run).
+#        SKIN=metres (default 0.0015, the case's 0.3 × the smallest diameter): both codes' skin.
 # Needs liggghts and mpirun (scripts/setup.sh --with-peer). Prints every run's particle-steps
 # per wall second and per CPU second (rank 0 / all threads), then per thread count the best
 # and the median run of each code and their ratios. On a shared (virtual) machine the same
@@ -34,7 +35,8 @@ timeline=(--set fill.sand.start=0.06 --set bodies.shaft.motion.0.start=0.2)
 peer=(--time-set model.rolling_friction.model=cdt
   --time-set interactions.sand-sand.restitution=0.051
   --time-set interactions.sand-wall.restitution=0.051)
-skin=0.0015  # the case's default skin, 0.3 × the smallest diameter (docs/case-format.md)
+skin=${SKIN:-0.0015}  # default: the case's, 0.3 × the smallest diameter (docs/case-format.md)
+peer+=(--time-set "simulation.skin=$skin")
 period=1.25  # 48 rpm
 field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< "$2"; }
 : > "$work/wetmix.txt"
