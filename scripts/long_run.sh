@@ -72,8 +72,11 @@ xz -6 -c "$out/checkpoint.h5" >"$keep/checkpoint.h5.xz.part" && mv "$keep/checkp
 t_to=$(checkpoint_value "$out/checkpoint.h5" time)
 steps_to=$(checkpoint_value "$out/checkpoint.h5" step_count)
 particles=$(checkpoint_value "$out/checkpoint.h5" particles)
-status=interrupted
-[[ $rc == 0 ]] && status=finished
+case $rc in  # timeout's 124 after its SIGTERM; wetmix's 128 + 15 if another sent it
+  0) status=finished ;;
+  124 | 143) status=interrupted ;;
+  *) status="failed($rc)" ;;  # the instability guard's checkpoint: see run.log
+esac
 [[ -f $keep/segments.csv ]] ||
   echo "date,commit,cpu,threads,t_from_s,t_to_s,steps,wall_s,steps_per_s,particles_at_end,status" >"$keep/segments.csv"
 cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2 | xargs | tr -d ,)
