@@ -159,9 +159,10 @@ void Simulation::forces_and_kick(double h) {
         split ? partition_.kick_first[thread + 1]
               : static_cast<std::uint32_t>(std::uint64_t{n} * (thread + 1) / stride);
     add_spills(lo, hi);
+    const StateFilter filter = state_filter();
     for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {
       kick(i, h);
-      bad |= !state_ok(i);
+      bad |= !filter.ok(store_.position[i], store_.velocity[i], store_.omega[i]);
     }
   }
   for (auto& l : wall_loads_) l = WallLoad{};

@@ -236,14 +236,6 @@ bool Simulation::kick_and_drift(double h) {
   return moved != 0;
 }
 
-bool Simulation::state_ok(std::size_t i) const {
-  const auto& s = store_;
-  const double vmax2 = config_.max_speed * config_.max_speed;
-  return s.position[i].allFinite() && s.velocity[i].allFinite() && s.omega[i].allFinite() &&
-         s.velocity[i].squaredNorm() <= vmax2 &&
-         (!config_.domain || config_.remove_outside || config_.domain->contains(s.position[i]));
-}
-
 void Simulation::check_state() const {
   const auto& s = store_;
   const double vmax2 = config_.max_speed * config_.max_speed;

@@ -3,5 +3,6 @@ wetmix_test(test_verification_mfix SOURCES test_mfix.cpp LIBS wetmix_core LABELS
 wetmix_test(test_verification_rolling_cohesion SOURCES test_rolling_cohesion.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_invariants SOURCES test_invariants.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_lost_particles SOURCES test_lost_particles.cpp LIBS wetmix_core LABELS verification)
+wetmix_test(test_verification_instability_guard SOURCES test_instability_guard.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_neighbor_list SOURCES test_neighbor_list.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_plane_wall SOURCES test_plane_wall.cpp LIBS wetmix_core LABELS verification)
