@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Carries a run too long for one working session (the paper-scale mixer: ~10 h on 2 cores) from
 # session to session through git: long_runs/NAME/ holds the checkpoint, the frames thinned to
-# every 7 s plus the last (scripts/thin_frames.py), the summary so far and one line per segment.
+# every 7 s plus the last (scripts/thin_frames.py), summary.json once finished, a line per segment.
 #
 #   scripts/long_run.sh NAME HOURS      continue long_runs/NAME for at most HOURS of wall time
 #
@@ -33,7 +33,7 @@ fi
 
 resume=()
 # The checkpoint is kept xz-compressed: its unused wall slots and pair histories are mostly
-# zeros (1.76 MB -> 0.46 MB for the pebbles alone).
+# zeros (the mixer's 19.9 MB -> 4.2 MB at t = 7.8 s).
 if [[ -f $keep/checkpoint.h5.xz && ! -f $out/checkpoint.h5 ]]; then
   xz -dc "$keep/checkpoint.h5.xz" >"$out/checkpoint.h5.part" && mv "$out/checkpoint.h5.part" "$out/checkpoint.h5"
   cp "$keep/particles.h5" "$out/particles.h5"

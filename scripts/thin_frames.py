@@ -3,8 +3,8 @@
 order, with every attribute and the /bodies, /case and /materials groups (docs/outputs.md).
 
 A run carried from session to session in git (scripts/long_run.sh) keeps the first frame at
-each multiple of --every seconds and the last one, which `wetmix run --resume` needs at the checkpoint time;
-FrameWriter numbers what it appends after the kept frames (frame_writer.cpp), so a thinned file
+each multiple of --every seconds and the last one, which `wetmix run --resume` needs at the
+checkpoint time; FrameWriter numbers what it appends after the kept frames (frame_writer.cpp), so a thinned file
 resumes like the full one. Needs Debian's python3-h5py."""
 import argparse
 import math

@@ -242,9 +242,9 @@ class Simulation {
     const Eigen::AlignedBox3d* domain;  // null unless leaving it stops the run
     bool ok(const Vec3& x, const Vec3& v, const Vec3& w) const {
       constexpr double inf = std::numeric_limits<double>::infinity();
-      const bool finite_fast =
+      const bool finite_and_slow =
           (v.squaredNorm() <= max_speed2) & (w.squaredNorm() < inf) & (x.squaredNorm() < inf);
-      return finite_fast && (!domain || domain->contains(x));
+      return finite_and_slow && (!domain || domain->contains(x));
     }
   };
   StateFilter state_filter() const {
