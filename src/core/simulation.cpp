@@ -41,7 +41,6 @@ std::uint32_t Simulation::add_particle(const Vec3& x, double radius, int materia
   min_radius_ = store_.size() == 1 ? radius : std::min(min_radius_, radius);
   list_valid_ = false;
   spheres_valid_ = false;
-  forces_ready_ = false;
   return id;
 }
 
@@ -49,7 +48,7 @@ int Simulation::add_wall(std::unique_ptr<Wall> wall) {
   walls_.push_back(std::move(wall));
   wall_loads_.resize(walls_.size());
   for (auto& b : buffers_) b.walls.resize(walls_.size());
-  forces_ready_ = false;
+  list_valid_ = false;  // the rebuild sizes the new wall's per-particle state (reset_particles)
   return static_cast<int>(walls_.size()) - 1;
 }
 
@@ -104,6 +103,7 @@ double Simulation::kinetic_energy() const {
 
 void Simulation::step() {
   if (!forces_ready_) {
+    check_state();  // the initial state, before a NaN reaches the neighbour grid's cells
     for (auto& w : walls_) w->update(time_);
     if (needs_rebuild()) rebuild();
     forces_and_kick(0.0);
@@ -244,9 +244,11 @@ void Simulation::check_state() const {
         s.position[i].allFinite() && s.velocity[i].allFinite() && s.omega[i].allFinite();
     if (!finite || s.velocity[i].squaredNorm() > vmax2)
       throw InstabilityError(
-          fmt::format("particle {} at t = {:.6g} s: {} (likely cause: time step too large for the "
-                      "stiffness, or particles filled overlapping)",
-                      s.id[i], time_, finite ? "speed above the limit" : "non-finite state"),
+          fmt::format("particle {} at t = {:.6g} s: {} (likely cause: {})", s.id[i], time_,
+                      finite ? "speed above the limit" : "non-finite state",
+                      steps_ == 0 ? "the initial state given"
+                                  : "time step too large for the stiffness, or particles "
+                                    "filled overlapping"),
           s.id[i], time_);
     if (config_.domain && !config_.remove_outside && !config_.domain->contains(s.position[i]))
       throw InstabilityError(

@@ -74,6 +74,11 @@ class Simulation {
   const PairTable& pair_table() const { return pairs_; }
   const SimulationConfig& config() const { return config_; }
 
+  // The first step evaluates the forces of the initial state; a particle or wall
+  // added after it takes part from the next step's evaluation (a poured grain is
+  // placed without overlap, so its force until then is gravity alone, as in
+  // LIGGGHTS's insertion). Re-evaluating everything at an addition would advance
+  // every contact's tangential spring a second time for the same step.
   std::uint32_t add_particle(const Vec3& x, double radius, int material,
                              const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero());
   int add_wall(std::unique_ptr<Wall> wall);
@@ -144,7 +149,7 @@ class Simulation {
   std::vector<std::uint32_t> far_walls_;
   std::vector<std::uint64_t> wall_epochs_;
   bool list_valid_ = false;
-  bool forces_ready_ = false;
+  bool forces_ready_ = false;           // the initial state's forces are evaluated
   bool outside_pending_ = false;        // the drift moved a particle out (remove_outside)
   std::vector<std::uint64_t> removed_;  // per material
 

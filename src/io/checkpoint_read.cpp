@@ -83,8 +83,8 @@ void read_particles(hid_t root, core::ParticleStore& p) {
   read_vec3(g.get(), "position", n, p.position);
   read_vec3(g.get(), "velocity", n, p.velocity);
   read_vec3(g.get(), "omega", n, p.omega);
-  read_vec3(g.get(), "velocity_predicted", n, p.velocity_predicted);
-  read_vec3(g.get(), "omega_predicted", n, p.omega_predicted);
+  p.velocity_predicted = p.velocity;  // dead until the next drift sets them (checkpoint_write)
+  p.omega_predicted = p.omega;
   read_vec3(g.get(), "force", n, p.force);
   read_vec3(g.get(), "torque", n, p.torque);
   read_vec3(g.get(), "rolling_torque", n, p.rolling_torque);

@@ -64,8 +64,9 @@ void write_particles(hid_t root, const core::ParticleStore& p) {
   write_vec3(g.get(), "position", p.position);
   write_vec3(g.get(), "velocity", p.velocity);
   write_vec3(g.get(), "omega", p.omega);
-  write_vec3(g.get(), "velocity_predicted", p.velocity_predicted);
-  write_vec3(g.get(), "omega_predicted", p.omega_predicted);
+  // Not velocity_predicted / omega_predicted: each step's drift sets them before
+  // any force reads them (Simulation::kick_and_drift), so at a step's end they
+  // are dead; a resume sets them to the velocities (load_checkpoint).
   write_vec3(g.get(), "force", p.force);
   write_vec3(g.get(), "torque", p.torque);
   write_vec3(g.get(), "rolling_torque", p.rolling_torque);

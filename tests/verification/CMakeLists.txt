@@ -6,3 +6,4 @@ wetmix_test(test_verification_lost_particles SOURCES test_lost_particles.cpp LIB
 wetmix_test(test_verification_instability_guard SOURCES test_instability_guard.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_neighbor_list SOURCES test_neighbor_list.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_plane_wall SOURCES test_plane_wall.cpp LIBS wetmix_core LABELS verification)
+wetmix_test(test_verification_insertion SOURCES test_insertion.cpp LIBS wetmix_core LABELS verification)

@@ -70,8 +70,8 @@ TEST(InstabilityGuard, OverlappingFillWithAHugeStepStopsOnTheSpeedLimit) {
 }
 
 // A NaN in one grain's spin alone (its position and velocity stay finite, so nothing else
-// notices) is named at the first step. A NaN velocity given at the start would reach the
-// first neighbour rebuild through the drift before any test; the case format refuses it.
+// notices) is named at the first step, before anything moves: the step checks the initial
+// state once, and then every closing kick (StateFilter).
 TEST(InstabilityGuard, NonFiniteSpinIsNamed) {
   core::Simulation sim = make_sim(2e-6);
   sim.add_particle(Vec3(0.0, 0.0, 0.0), kR, 0, Vec3(0.1, 0.0, 0.0));
@@ -79,7 +79,21 @@ TEST(InstabilityGuard, NonFiniteSpinIsNamed) {
   sim.add_particle(Vec3(0.0, 0.05, 0.0), kR, 0, Vec3::Zero(), Vec3(kNaN, 0.0, 0.0));
   const auto e = first_error(sim, 10);
   EXPECT_EQ(e.particle_id, 2u);
-  EXPECT_DOUBLE_EQ(e.time, 2e-6);
+  EXPECT_EQ(e.time, 0.0);
+  EXPECT_NE(std::string(e.what()).find("non-finite state"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("the initial state"), std::string::npos) << e.what();
+}
+
+// A NaN velocity at the start is named too, before the drift carries it into a position
+// and the neighbour grid's cell index (a float-to-integer cast of NaN is undefined).
+TEST(InstabilityGuard, NonFiniteInitialVelocityIsNamed) {
+  core::Simulation sim = make_sim(2e-6);
+  sim.add_particle(Vec3(0.0, 0.0, 0.0), kR, 0);
+  sim.add_particle(Vec3(0.05, 0.0, 0.0), kR, 0, Vec3(0.0, kNaN, 0.0));
+  const auto e = first_error(sim, 10);
+  EXPECT_EQ(e.particle_id, 1u);
+  EXPECT_EQ(e.time, 0.0);
+  EXPECT_EQ(sim.step_count(), 0u);
   EXPECT_NE(std::string(e.what()).find("non-finite state"), std::string::npos) << e.what();
 }
 
