@@ -22,8 +22,9 @@ out=$work/out
 mkdir -p "$work" "$out"
 "$root/scripts/setup.sh"  # a fresh machine: the Debian packages, python3-h5py and xz included
 
-# The run's own wetmix, built once per machine from COMMIT.
-if [[ ! -x $src/build/wetmix ]]; then
+# The run's own wetmix, built once per machine from COMMIT (again when run.env moves COMMIT on).
+built=$(git -C "$src" rev-parse HEAD 2>/dev/null || true)
+if [[ ! -x $src/build/wetmix || $built != "$COMMIT" ]]; then
   rm -rf "$src"
   git -C "$root" worktree prune
   git -C "$root" worktree add --detach "$src" "$COMMIT" >/dev/null
