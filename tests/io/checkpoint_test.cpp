@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -126,6 +127,43 @@ TEST_P(CheckpointResume, ContinuesBitIdentically) {
   forgetful->run(kSteps);
   EXPECT_FALSE(same_bytes(uninterrupted->particles().position, forgetful->particles().position))
       << "losing the tangential springs must change the trajectory";
+}
+
+// Grains poured after the checkpoint (a fill at a rate) join both runs the same way: the
+// checkpoint leaves out the predicted velocities, which no force reads before the next drift
+// sets them, so an insertion must not evaluate forces (that would read them). A layer of 100
+// grains ~10 mm above the settled bed, falling onto it.
+TEST_P(CheckpointResume, AGrainPouredAfterTheResumeContinuesBitIdentically) {
+  const int threads = GetParam();
+  TempDir dir;
+  const auto path = dir.path() / "checkpoint.h5";
+  auto add_layer = [](core::Simulation& sim) {
+    for (int y = 0; y < 10; ++y)
+      for (int x = 0; x < 10; ++x)
+        sim.add_particle(core::Vec3(0.006 * x, 0.006 * y, 0.03), 0.0024, (x + y) % 2,
+                         core::Vec3(0.0, 0.0, -0.5));
+  };
+  auto uninterrupted = empty_scene(threads);
+  pour(*uninterrupted, 3, 5);
+  uninterrupted->run(kSteps);
+  io::write_checkpoint(path, *uninterrupted, io::RunState{"fp-A", {}});
+  add_layer(*uninterrupted);
+  const double t_pour = uninterrupted->time();
+  uninterrupted->run(kSteps);
+  // The layer landed: some new grain is no longer in free fall, v_z = −0.5 m/s − g t.
+  const auto& p = uninterrupted->particles();
+  const double free_fall = -0.5 - 9.81 * (uninterrupted->time() - t_pour);
+  int landed = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    landed += p.id[i] >= 300 && std::abs(p.velocity[i].z() - free_fall) > 1e-3;
+  ASSERT_GT(landed, 10);
+
+  auto resumed = empty_scene(threads);
+  io::RunState loaded{"fp-A", {}};
+  io::load_checkpoint(path, *resumed, loaded);
+  add_layer(*resumed);
+  resumed->run(kSteps);
+  expect_identical(*uninterrupted, *resumed);
 }
 
 INSTANTIATE_TEST_SUITE_P(Threads, CheckpointResume, ::testing::Values(1, 2),
