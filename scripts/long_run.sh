@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Carries a run too long for one working session (the paper-scale mixer: ~10 h on 2 cores) from
 # session to session through git: long_runs/NAME/ holds the checkpoint, the frames thinned to
-# every 7 s plus the last (scripts/thin_frames.py), summary.json once finished, a line per segment.
+# FRAMES_EVERY s (7 unless run.env says) plus the last (scripts/thin_frames.py), summary.json once
+# finished, a line per segment.
 #
 #   scripts/long_run.sh NAME HOURS      continue long_runs/NAME for at most HOURS of wall time
 #
 # long_runs/NAME/run.env fixes the run: COMMIT (the wetmix every segment is built from, so a resumed
 # segment is bit-identical to an uninterrupted run, docs/outputs.md "The resume contract"), CASE,
-# THREADS and SETS (--set overrides, space-separated). The segment ends with SIGTERM at HOURS,
-# which writes a checkpoint; then its state is copied back into long_runs/NAME for the commit.
+# THREADS, SETS (--set overrides, space-separated) and optionally FRAMES_EVERY. The segment ends
+# with SIGTERM at HOURS, which writes a checkpoint; then its state is copied back into
+# long_runs/NAME for the commit.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 name=${1:?usage: long_run.sh NAME HOURS}
@@ -68,7 +70,7 @@ echo "long_run: wetmix ended with $rc after $wall s" >&2
 frames=$out/particles.h5
 [[ -f $frames ]] || frames=$out/particles.h5.tmp
 xz -6 -c "$out/checkpoint.h5" >"$keep/checkpoint.h5.xz.part" && mv "$keep/checkpoint.h5.xz.part" "$keep/checkpoint.h5.xz"
-/usr/bin/python3 "$root/scripts/thin_frames.py" "$frames" "$keep/particles.h5" --every 7
+/usr/bin/python3 "$root/scripts/thin_frames.py" "$frames" "$keep/particles.h5" --every "${FRAMES_EVERY:-7}"
 [[ -f $out/summary.json ]] && cp "$out/summary.json" "$keep/summary.json"
 t_to=$(checkpoint_value "$out/checkpoint.h5" time)
 steps_to=$(checkpoint_value "$out/checkpoint.h5" step_count)
