@@ -114,77 +114,106 @@ nlohmann::json summary_of(const core::Simulation& sim, const RunSetup& setup, co
   return j;
 }
 
-int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, RunState& st,
-             AnalysisRunner& analyses, bool quiet) {
-  auto& sim = *setup.sim;
-  const double duration = spec.simulation.duration.value;
+// Wall time of the run: `before` from earlier processes (resumed runs), `own` of this one.
+struct WallClock {
+  double before = 0.0;
+  Clock::time_point start = Clock::now();
+  double own() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+  double total() const { return before + own(); }
+};
+
+// What the step loop writes to besides the simulation.
+struct RunContext {
+  const casefile::CaseSpec& spec;
+  RunSetup& setup;
+  RunOutputs& out;
+  RunState& st;
+  AnalysisRunner& analyses;
+  WallClock clock;
+};
+
+// The run state as a checkpoint carries it: this moment's fills, series and wall time.
+RunState state_now(const RunContext& c) {
+  RunState s = c.st;
+  s.fill_progress = c.setup.fills->progress();
+  s.analysis_series = c.analyses.series();
+  s.wall_seconds = c.clock.total();
+  return s;
+}
+
+// The last checkpoint of this process (the run ends, fails or is stopped).
+void write_checkpoint(RunContext& c) {
+  c.st = state_now(c);
+  c.out.checkpoint(*c.setup.sim, c.st);
+}
+
+// Steps to the end of the case, a signal or the settle, with the fills, frames, periodic
+// checkpoints and progress due after each step; "completed" or "settled" (a signal leaves
+// g_signal set). Throws core::InstabilityError.
+std::string step_to_end(RunContext& c, bool quiet) {
+  auto& sim = *c.setup.sim;
+  const double duration = c.spec.simulation.duration.value;
   Progress progress;
   progress.quiet = quiet;
   progress.last_steps = sim.step_count();
-  const double wall_before = st.wall_seconds;
-  const auto own_wall = [&] {
-    return std::chrono::duration<double>(Clock::now() - progress.start).count();
-  };
-  const auto wall = [&] { return wall_before + own_wall(); };
-  std::string status = "completed";
   double next_checkpoint = 0.0;
-  try {
-    while (sim.time() < duration - 0.5 * sim.dt()) {
-      if (!setup.fills->done()) setup.fills->insert_due(sim, sim.time(), spec);
-      sim.step();
-      if (frame_due(spec, sim, st)) {
-        out.frame(sim, st.frame);
-        analyses.on_frame(sim.time(), sim.particles());
-        advance_frame_clock(spec, sim, st);
-      }
-      if (checkpoint_due(spec, sim, next_checkpoint)) {
-        RunState saved = st;
-        saved.fill_progress = setup.fills->progress();
-        saved.analysis_series = analyses.series();
-        saved.wall_seconds = wall();
-        out.checkpoint(sim, saved);
-      }
-      progress.update(sim, duration);
-      if (g_signal) break;
-      if (setup.fills->done() && settled(spec, sim)) {
-        status = "settled";
-        break;
-      }
+  while (sim.time() < duration - 0.5 * sim.dt()) {
+    if (!c.setup.fills->done()) c.setup.fills->insert_due(sim, sim.time(), c.spec);
+    sim.step();
+    if (frame_due(c.spec, sim, c.st)) {
+      c.out.frame(sim, c.st.frame);
+      c.analyses.on_frame(sim.time(), sim.particles());
+      advance_frame_clock(c.spec, sim, c.st);
     }
+    if (checkpoint_due(c.spec, sim, next_checkpoint)) c.out.checkpoint(sim, state_now(c));
+    progress.update(sim, duration);
+    if (g_signal) break;
+    if (c.setup.fills->done() && settled(c.spec, sim)) return "settled";
+  }
+  return "completed";
+}
+
+// The final state is always a frame (unless the last step just wrote one); then the
+// analyses, the last checkpoint and summary.json.
+int finish_run(RunContext& c, const std::string& status) {
+  auto& sim = *c.setup.sim;
+  const bool frame_written = c.st.frame > 0 && c.st.last_frame_step == sim.step_count();
+  if (!frame_written) {
+    c.out.frame(sim, c.st.frame);
+    ++c.st.frame;
+    c.st.last_frame_step = sim.step_count();  // a resume of this finished run adds no frame
+  }
+  nlohmann::json results = c.analyses.finish(sim.time(), sim.particles(), !frame_written);
+  write_checkpoint(c);
+  c.out.summary(
+      summary_of(sim, c.setup, c.st, c.st.wall_seconds, c.clock.own(), std::move(results), status));
+  c.out.close();
+  return 0;
+}
+
+int run_loop(const casefile::CaseSpec& spec, RunSetup& setup, RunOutputs& out, RunState& st,
+             AnalysisRunner& analyses, bool quiet) {
+  RunContext c{spec, setup, out, st, analyses, WallClock{st.wall_seconds}};
+  std::string status;
+  try {
+    status = step_to_end(c, quiet);
   } catch (const core::InstabilityError& e) {
-    st.fill_progress = setup.fills->progress();
-    st.analysis_series = analyses.series();
-    out.checkpoint(sim, st);
-    out.summary(summary_of(sim, setup, st, wall(), own_wall(), nlohmann::json::object(), "failed"));
+    write_checkpoint(c);
+    out.summary(summary_of(*setup.sim, setup, st, c.clock.total(), c.clock.own(),
+                           nlohmann::json::object(), "failed"));
     out.close();
     std::fprintf(stderr, "wetmix: run failed: %s; checkpoint written to %s\n", e.what(),
                  (out.directory() / "checkpoint.h5").c_str());
     return 1;
   }
-  st.fill_progress = setup.fills->progress();
   if (g_signal) {
-    st.analysis_series = analyses.series();
-    st.wall_seconds = wall();
-    out.checkpoint(sim, st);
+    write_checkpoint(c);
     out.close();
     std::fprintf(stderr, "wetmix: stopped by signal %d at t = %.6g s; resume with --resume\n",
-                 static_cast<int>(g_signal), sim.time());
+                 static_cast<int>(g_signal), setup.sim->time());
     return 128 + g_signal;
   }
-  // The final state is always a frame (unless the last step just wrote one).
-  const bool frame_written = st.frame > 0 && st.last_frame_step == sim.step_count();
-  if (!frame_written) {
-    out.frame(sim, st.frame);
-    ++st.frame;
-    st.last_frame_step = sim.step_count();  // a resume of this finished run adds no frame
-  }
-  nlohmann::json results = analyses.finish(sim.time(), sim.particles(), !frame_written);
-  st.analysis_series = analyses.series();
-  st.wall_seconds = wall();
-  out.checkpoint(sim, st);
-  out.summary(summary_of(sim, setup, st, st.wall_seconds, own_wall(), std::move(results), status));
-  out.close();
-  return 0;
+  return finish_run(c, status);
 }
 
 }  // namespace
@@ -200,7 +229,7 @@ int run_case(const RunOptions& opt) {
     AnalysisRunner analyses(spec);
     const auto dir = opt.output ? *opt.output : std::filesystem::path(spec.output.directory.value);
     // Before the first frame is written: a signal that comes once the outputs exist must end in
-    // a checkpoint, not in the default action (run_loop checks it before its first step).
+    // a checkpoint, not in the default action (the step loop checks it after every step).
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     RunOutputs out(spec, dir, setup);
