@@ -26,10 +26,23 @@ struct RunOutputs::Impl {
       out.push_back(dynamic_cast<const core::MeshWall*>(sim.walls()[w].get()));
     return out;
   }
+  // Poses, and the loads of the last step (none at step 0: no force has been computed yet).
   std::vector<io::BodyPose> poses(const core::Simulation& sim) const {
     std::vector<io::BodyPose> out;
-    for (const auto* b : bodies(sim))
-      out.push_back({b->name(), b->pose().rotation, b->pose().translation});
+    const auto& loads = sim.wall_loads();
+    for (int w : setup.body_walls) {
+      const auto* b = dynamic_cast<const core::MeshWall*>(sim.walls()[w].get());
+      io::BodyPose& pose = out.emplace_back();
+      pose.name = b->name();
+      pose.rotation = b->pose().rotation;
+      pose.translation = b->pose().translation;
+      if (sim.step_count() == 0 || static_cast<std::size_t>(w) >= loads.size()) continue;
+      // P = Σ f·(v(0) + ω × x) = F·v(0) + ω·Σ x × f (the torque about the origin).
+      const core::WallLoad& l = loads[w];
+      const double power =
+          l.force.dot(b->velocity_at(core::Vec3::Zero())) + b->angular_velocity().dot(l.torque);
+      pose.load = io::BodyLoad{l.force, l.torque, power};
+    }
     return out;
   }
 };

@@ -61,6 +61,12 @@ std::map<std::string, BodyPose> read_bodies(hid_t frame) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) body.rotation(i, j) = rotation[3 * i + j];
     h5::read_array(pose.get(), "translation", body.translation.data(), {3});
+    if (h5::exists(pose.get(), "force")) {
+      BodyLoad& load = body.load.emplace();
+      h5::read_array(pose.get(), "force", load.force.data(), {3});
+      h5::read_array(pose.get(), "torque", load.torque.data(), {3});
+      h5::read_array(pose.get(), "power", &load.power, {1});
+    }
     out.emplace(name, body);
   }
   return out;

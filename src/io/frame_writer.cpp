@@ -60,6 +60,10 @@ void write_bodies(hid_t frame, const std::vector<BodyPose>& bodies) {
       for (int j = 0; j < 3; ++j) rotation[3 * i + j] = body.rotation(i, j);  // row-major
     h5::write_array(pose.get(), "rotation", rotation, {3, 3}, false);
     h5::write_array(pose.get(), "translation", body.translation.data(), {3}, false);
+    if (!body.load) continue;
+    h5::write_array(pose.get(), "force", body.load->force.data(), {3}, false);
+    h5::write_array(pose.get(), "torque", body.load->torque.data(), {3}, false);
+    h5::write_array(pose.get(), "power", &body.load->power, {1}, false);
   }
 }
 

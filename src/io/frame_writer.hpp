@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,11 +19,23 @@ class Simulation;
 
 namespace wetmix::io {
 
-// A rigid body's pose: x_world = rotation · x_body + translation.
+// What the particles exert on a body in the frame's last step: the force (N), its torque
+// about the world origin (N·m), and the power P = F·v(0) + ω·τ = Σ f·v(contact) (W) for the
+// body's rigid motion v(x) = v(0) + ω × x: the rate at which the particles work on the body,
+// negative while the body drives them (a mixer's blades: −P is the mixing power).
+struct BodyLoad {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  double power = 0.0;
+};
+
+// A rigid body's pose: x_world = rotation · x_body + translation; and its load, absent
+// before the run's first step (and in files written before loads were recorded).
 struct BodyPose {
   std::string name;  // no '/'
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // m
+  std::optional<BodyLoad> load;
 };
 
 // What the root of particles.h5 records about the run.

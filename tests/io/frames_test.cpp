@@ -28,6 +28,10 @@ io::BodyPose drum_pose(double angle) {
   pose.name = "drum";
   pose.rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d(0.0, 0.6, 0.8)).toRotationMatrix();
   pose.translation = Eigen::Vector3d(0.1, -0.2, angle);
+  // A load from the second frame on, as a run records it (none before the first step).
+  if (angle > 0.0)
+    pose.load = io::BodyLoad{Eigen::Vector3d(angle, 2.0, -3.0), Eigen::Vector3d(-1.0, angle, 0.5),
+                             -7.25 * angle};
   return pose;
 }
 
@@ -71,6 +75,13 @@ TEST(Frames, RoundTripExactlyWithGrowingCount) {
     ASSERT_EQ(frame.bodies.count("drum"), 1u);
     EXPECT_EQ(frame.bodies.at("drum").rotation, drum_pose(frame.time).rotation);
     EXPECT_EQ(frame.bodies.at("drum").translation, drum_pose(frame.time).translation);
+    const auto& load = frame.bodies.at("drum").load;
+    const auto expected = drum_pose(frame.time).load;
+    ASSERT_EQ(load.has_value(), expected.has_value()) << "frame " << k;
+    if (!load) continue;
+    EXPECT_EQ(load->force, expected->force);
+    EXPECT_EQ(load->torque, expected->torque);
+    EXPECT_EQ(load->power, expected->power);
   }
   EXPECT_THROW(reader.read(3), io::IoError);
 }

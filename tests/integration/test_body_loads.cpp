@@ -1,0 +1,104 @@
+// The load the particles put on each body, as particles.h5 records it per frame
+// (docs/outputs.md): a ball resting on a plate presses it with its weight, whose torque
+// about the origin is x_contact × F; when the plate lifts it by a rotation about a distant
+// axis, the power is F·v(contact) = −m g Ω a with a the contact's distance from the axis —
+// the ω·τ part of P = F·v(0) + ω·τ carries the ball's offset from the origin.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "io/frame_reader.hpp"
+#include "run_support.hpp"
+
+using namespace wetmix::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kG = 9.81, kDensity = 2500.0, kRadius = 0.005;
+constexpr double kX = 0.01, kY = 0.02;  // the ball's position over the plate
+constexpr double kOmega = 0.05, kAxisY = -1.0;
+
+double ball_weight() {
+  return kDensity * 4.0 / 3.0 * kPi * std::pow(kRadius, 3) * kG;
+}
+
+// A 0.1 m square plate at z = 0 (two triangles, normal +z), a 10 mm ball 0.1 mm above it.
+// With `lift`, the plate turns about the x-parallel axis through y = −1 m from t = 0.1 s at
+// Ω = 0.05 rad/s: near the ball it rises at Ω (y + 1 m) and tilts by 0.01 rad in 0.2 s.
+fs::path write_case(const fs::path& dir, bool lift) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "plate.stl") << "solid plate\n"
+                                      "facet normal 0 0 1\nouter loop\n"
+                                      "vertex -0.05 -0.05 0\nvertex 0.05 -0.05 0\n"
+                                      "vertex 0.05 0.05 0\nendloop\nendfacet\n"
+                                      "facet normal 0 0 1\nouter loop\n"
+                                      "vertex -0.05 -0.05 0\nvertex 0.05 0.05 0\n"
+                                      "vertex -0.05 0.05 0\nendloop\nendfacet\n"
+                                      "endsolid plate\n";
+  std::ofstream(dir / "case.toml")
+      << "name = \"ball_on_plate\"\n[simulation]\nduration = 0.3\ntimestep = 1.0e-5\n"
+         "gravity = [0.0, 0.0, -9.81]\nthreads = 1\n"
+         "[[materials]]\nname = \"ball\"\ndensity = 2500.0\nshear_modulus = 1.0e7\n"
+         "poisson_ratio = 0.25\n"
+         "[[materials]]\nname = \"steel\"\ndensity = 7850.0\nshear_modulus = 8.0e10\n"
+         "poisson_ratio = 0.3\n"
+         "[[interactions]]\nmaterials = [\"ball\", \"ball\"]\nrestitution = 0.3\n"
+         "static_friction = 0.5\nrolling_friction = 0.1\n"
+         "[[interactions]]\nmaterials = [\"ball\", \"steel\"]\nrestitution = 0.3\n"
+         "static_friction = 0.5\nrolling_friction = 0.1\n"
+         "[model]\neffects = [\"hertz_mindlin\", \"rolling_friction\"]\n"
+         "[[bodies]]\nname = \"plate\"\nmesh = \"plate.stl\"\nmaterial = \"steel\"\n"
+      << (lift ? "[[bodies.motion]]\ntype = \"rotate\"\naxis_point = [0.0, -1.0, 0.0]\n"
+                 "axis = [1.0, 0.0, 0.0]\nrad_per_s = 0.05\nstart = 0.1\n"
+               : "")
+      << "[[particles]]\nmaterial = \"ball\"\ndiameter = 0.01\nposition = [0.01, 0.02, 0.0051]\n"
+         "velocity = [0.0, 0.0, 0.0]\n"
+         "[output]\nevery = 0.1\n[render]\nenabled = false\n";
+  return dir / "case.toml";
+}
+
+wetmix::io::FrameReader run_ball_on_plate(const std::string& name, bool lift) {
+  const auto dir = scratch_dir(name);
+  const auto case_file = write_case(dir, lift);
+  const auto r = run_wetmix(
+      "run '" + case_file.string() + "' --quiet --output '" + (dir / "out").string() + "'", dir);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  return wetmix::io::FrameReader(dir / "out");
+}
+
+}  // namespace
+
+TEST(BodyLoads, ARestingBallPressesThePlateWithItsWeight) {
+  const auto frames = run_ball_on_plate("loads_rest", false);
+  ASSERT_EQ(frames.frame_count(), 4u);  // t = 0, 0.1, 0.2, 0.3 s
+  EXPECT_FALSE(frames.read(0).bodies.at("plate").load) << "no force before the first step";
+  const auto last = frames.read(3).bodies.at("plate");
+  ASSERT_TRUE(last.load);
+  const double w = ball_weight();
+  EXPECT_NEAR(last.load->force.z() / -w, 1.0, 1e-6);
+  EXPECT_NEAR(last.load->force.head<2>().norm() / w, 0.0, 1e-9);
+  // τ = x × F with x = (0.01, 0.02, ~0) and F = (0, 0, −w): (0.02 F_z, −0.01 F_z, 0).
+  const double fz = last.load->force.z();
+  EXPECT_NEAR(last.load->torque.x(), kY * fz, 1e-9 * w);
+  EXPECT_NEAR(last.load->torque.y(), -kX * fz, 1e-9 * w);
+  EXPECT_NEAR(last.load->torque.z(), 0.0, 1e-9 * w);
+  EXPECT_EQ(last.load->power, 0.0);  // the plate does not move
+}
+
+TEST(BodyLoads, ThePowerOfALiftingPlateIsTheWeightTimesTheContactsSpeed) {
+  const auto frames = run_ball_on_plate("loads_lift", true);
+  ASSERT_EQ(frames.frame_count(), 4u);
+  EXPECT_EQ(frames.read(1).bodies.at("plate").load->power, 0.0);  // t = 0.1 s: not yet turning
+  const auto last = frames.read(3).bodies.at("plate");
+  ASSERT_TRUE(last.load);
+  // The contact lies a = y − y_axis from the axis and moves at Ω a along the plate's normal;
+  // the normal force is the weight to cos(0.01 rad) and the centripetal Ω² a / g ≈ 3e-4.
+  const double a = frames.read(3).positions[0].y() - kAxisY;
+  const double expected = -ball_weight() * kOmega * a;
+  EXPECT_NEAR(last.load->power / expected, 1.0, 1e-3);
+  // Without its ω·τ part the power would miss the ball's 2 % offset from the origin's y.
+  EXPECT_GT(std::abs(last.load->power / (-ball_weight() * kOmega * -kAxisY) - 1.0), 0.015);
+}
