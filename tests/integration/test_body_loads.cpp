@@ -2,11 +2,13 @@
 // (docs/outputs.md): a ball resting on a plate presses it with its weight, whose torque
 // about the origin is x_contact × F; when the plate lifts it by a rotation about a distant
 // axis, the power is F·v(contact) = −m g Ω a with a the contact's distance from the axis —
-// the ω·τ part of P = F·v(0) + ω·τ carries the ball's offset from the origin.
+// the ω·τ part of P = F·v(0) + ω·τ carries the ball's offset from the origin. And a settled
+// charge in the quickstart's drum: the bodies carry its weight (momentum balance).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <map>
 
 #include "io/frame_reader.hpp"
 #include "run_support.hpp"
@@ -101,4 +103,37 @@ TEST(BodyLoads, ThePowerOfALiftingPlateIsTheWeightTimesTheContactsSpeed) {
   EXPECT_NEAR(last.load->power / expected, 1.0, 1e-3);
   // Without its ω·τ part the power would miss the ball's 2 % offset from the origin's y.
   EXPECT_GT(std::abs(last.load->power / (-ball_weight() * kOmega * -kAxisY) - 1.0), 0.015);
+}
+
+// The quickstart's 250 pebbles and 2500 sand grains filled at once and left to settle, the
+// shaft at rest: the drum and the shaft together carry the charge's weight, Σ F = −M g ẑ,
+// to the charge's remaining acceleration (0.14 % at 0.3 and 0.6 s when this was written).
+TEST(BodyLoads, TheBodiesCarryTheWeightOfASettledCharge) {
+  const auto dir = scratch_dir("loads_quickstart");
+  const auto r = run_wetmix(
+      "run " + (source_dir() / "cases/quickstart/case.toml").string() +
+          " --quiet --threads 1 --output '" + (dir / "out").string() +
+          "' --set simulation.duration=0.6 --set fill.sand.start=0.05"
+          " --set output.every=0.3 --set render.enabled=false"
+          " --set bodies.shaft.motion.0.start=10.0 --set bodies.shaft.motion.0.stop=11.0",
+      dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const wetmix::io::FrameReader frames(dir / "out");
+  const auto last = frames.read(frames.frame_count() - 1);
+  ASSERT_NEAR(last.time, 0.6, 1e-4);  // within half a step of 55 µs
+  // Densities of cases/quickstart/case.toml, by the material order of the file.
+  const std::map<std::string, double> density = {{"pebble", 2680.0}, {"sand", 2500.0}};
+  double mass = 0.0;
+  for (std::size_t i = 0; i < last.radii.size(); ++i)
+    mass += density.at(frames.materials()[last.materials[i]]) * 4.0 / 3.0 * kPi *
+            std::pow(last.radii[i], 3);
+  ASSERT_EQ(last.radii.size(), 2750u);
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (const auto& [name, body] : last.bodies) {
+    ASSERT_TRUE(body.load) << name;
+    total += body.load->force;
+  }
+  const double weight = mass * kG;
+  EXPECT_NEAR(total.z() / -weight, 1.0, 0.005) << total.transpose() << " N, weight " << weight;
+  EXPECT_LT(total.head<2>().norm() / weight, 0.005);
 }
