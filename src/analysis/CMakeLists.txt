@@ -12,7 +12,8 @@ add_library(wetmix_analysis STATIC
   angle_of_repose_json.cpp
   sampler_smh.cpp
   mixing_index.cpp
-  kinetic_energy.cpp)
+  kinetic_energy.cpp
+  body_load.cpp)
 target_include_directories(wetmix_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(wetmix_analysis PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE wetmix_warnings)

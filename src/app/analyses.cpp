@@ -1,5 +1,9 @@
 #include "app/analyses.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/body_load.hpp"
 #include "analysis/input_error.hpp"
 #include "analysis/options_json.hpp"
 
@@ -51,6 +55,10 @@ AnalysisRunner::AnalysisRunner(const casefile::CaseSpec& spec) : spec_(spec) {
         case casefile::AnalysisType::kinetic_energy:
           analysis::kinetic_energy_options(e.options);
           break;
+        case casefile::AnalysisType::body_load:
+          analysis::body_load_options(e.options);
+          e.every_frame = true;
+          break;
       }
     } catch (const analysis::InputError& err) {
       throw spec.error_at(a.line, "analysis[" + e.name + "]." + err.key(), err.message());
@@ -59,7 +67,8 @@ AnalysisRunner::AnalysisRunner(const casefile::CaseSpec& spec) : spec_(spec) {
   }
 }
 
-nlohmann::json AnalysisRunner::evaluate(const Entry& e, const core::ParticleStore& p) const {
+nlohmann::json AnalysisRunner::evaluate(const Entry& e, const core::Simulation& sim) const {
+  const core::ParticleStore& p = sim.particles();
   const analysis::ParticleArrays arrays{p.position, p.radius, p.material, p.mass};
   nlohmann::json out;
   switch (e.type) {
@@ -80,29 +89,60 @@ nlohmann::json AnalysisRunner::evaluate(const Entry& e, const core::ParticleStor
                                    analysis::kinetic_energy_options(e.options));
       break;
     }
+    case casefile::AnalysisType::body_load:
+      out = body_load(e, sim);
+      break;
   }
   return out;
 }
 
-void AnalysisRunner::on_frame(double time, const core::ParticleStore& p) {
+// The last step's load on the named wall or body; null before the first step.
+nlohmann::json AnalysisRunner::body_load(const Entry& e, const core::Simulation& sim) const {
+  const std::string body = analysis::body_load_options(e.options).body;
+  const auto& loads = sim.wall_loads();
+  for (std::size_t w = 0; w < sim.walls().size(); ++w) {
+    if (sim.walls()[w]->name() != body) continue;
+    if (sim.step_count() == 0 || w >= loads.size()) return nullptr;
+    const core::WallLoad& l = loads[w];
+    return analysis::BodyLoadSample{sim.time(), l.force, l.torque,
+                                    core::load_power(l, *sim.walls()[w])};
+  }
+  throw std::logic_error("body_load: no wall named " + body);  // the case checked the name
+}
+
+nlohmann::json AnalysisRunner::body_load_means(const Entry& e) const {
+  const auto o = analysis::body_load_options(e.options);
+  std::vector<analysis::BodyLoadSample> samples;
+  const auto& s = series_.at(e.name);
+  for (std::size_t k = 0; k < s["time"].size(); ++k)
+    if (!s["value"][k].is_null())
+      samples.push_back(analysis::sample_from_json(s["time"][k].get<double>(), s["value"][k]));
+  nlohmann::json means = analysis::body_load_means(samples, o.from, o.to);
+  means["from"] = o.from;
+  means["to"] = std::isfinite(o.to) ? nlohmann::json(o.to) : nlohmann::json(nullptr);
+  return means;
+}
+
+void AnalysisRunner::on_frame(double time, const core::Simulation& sim) {
   for (const auto& e : entries_) {
     if (!e.every_frame) continue;
     auto& s = series_[e.name];
     s["time"].push_back(time);
-    s["value"].push_back(evaluate(e, p));
+    s["value"].push_back(evaluate(e, sim));
   }
 }
 
-nlohmann::json AnalysisRunner::finish(double time, const core::ParticleStore& p, bool new_frame) {
-  if (new_frame) on_frame(time, p);  // the final state closes every series
+nlohmann::json AnalysisRunner::finish(double time, const core::Simulation& sim, bool new_frame) {
+  if (new_frame) on_frame(time, sim);  // the final state closes every series
   nlohmann::json out = nlohmann::json::object();
   for (const auto& e : entries_) {
     if (e.every_frame) {
       out[e.name] = series_[e.name]["value"].back();
       out[e.name]["series"] = series_[e.name];
     } else {
-      out[e.name] = evaluate(e, p);
+      out[e.name] = evaluate(e, sim);
     }
+    if (e.type == casefile::AnalysisType::body_load) out[e.name]["mean"] = body_load_means(e);
   }
   return out;
 }

@@ -162,7 +162,7 @@ std::string step_to_end(RunContext& c, bool quiet) {
     sim.step();
     if (frame_due(c.spec, sim, c.st)) {
       c.out.frame(sim, c.st.frame);
-      c.analyses.on_frame(sim.time(), sim.particles());
+      c.analyses.on_frame(sim.time(), sim);
       advance_frame_clock(c.spec, sim, c.st);
     }
     if (checkpoint_due(c.spec, sim, next_checkpoint)) c.out.checkpoint(sim, state_now(c));
@@ -183,7 +183,7 @@ int finish_run(RunContext& c, const std::string& status) {
     ++c.st.frame;
     c.st.last_frame_step = sim.step_count();  // a resume of this finished run adds no frame
   }
-  nlohmann::json results = c.analyses.finish(sim.time(), sim.particles(), !frame_written);
+  nlohmann::json results = c.analyses.finish(sim.time(), sim, !frame_written);
   write_checkpoint(c);
   c.out.summary(
       summary_of(sim, c.setup, c.st, c.st.wall_seconds, c.clock.own(), std::move(results), status));
@@ -246,7 +246,7 @@ int run_case(const RunOptions& opt) {
     } else {
       setup.fills->insert_due(*setup.sim, 0.0, spec);
       out.frame(*setup.sim, st.frame);
-      analyses.on_frame(0.0, setup.sim->particles());
+      analyses.on_frame(0.0, *setup.sim);
       advance_frame_clock(spec, *setup.sim, st);
     }
     return run_loop(spec, setup, out, st, analyses, opt.quiet);

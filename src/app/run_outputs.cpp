@@ -37,11 +37,8 @@ struct RunOutputs::Impl {
       pose.rotation = b->pose().rotation;
       pose.translation = b->pose().translation;
       if (sim.step_count() == 0 || static_cast<std::size_t>(w) >= loads.size()) continue;
-      // P = Σ f·(v(0) + ω × x) = F·v(0) + ω·Σ x × f (the torque about the origin).
       const core::WallLoad& l = loads[w];
-      const double power =
-          l.force.dot(b->velocity_at(core::Vec3::Zero())) + b->angular_velocity().dot(l.torque);
-      pose.load = io::BodyLoad{l.force, l.torque, power};
+      pose.load = io::BodyLoad{l.force, l.torque, core::load_power(l, *b)};
     }
     return out;
   }

@@ -211,7 +211,7 @@ struct RenderSpec {
   Sourced<double> body_opacity;
 };
 
-enum class AnalysisType { angle_of_repose, sampler_smh, mixing_index, kinetic_energy };
+enum class AnalysisType { angle_of_repose, sampler_smh, mixing_index, kinetic_energy, body_load };
 enum class AnalysisAt { end, every_frame };
 
 struct AnalysisSpec {

@@ -113,15 +113,20 @@ void check_analysis_references(TableReader& entry, const AnalysisSpec& a, const 
 AnalysisSpec read_analysis(TableReader& entry, const CaseSpec& spec) {
   AnalysisSpec a;
   a.line = entry.line();
-  const Sourced<std::string> type = entry.text(
-      "type", std::nullopt, {"angle_of_repose", "sampler_smh", "mixing_index", "kinetic_energy"});
-  a.type = {type.value == "angle_of_repose" ? AnalysisType::angle_of_repose
-            : type.value == "sampler_smh"   ? AnalysisType::sampler_smh
-            : type.value == "mixing_index"  ? AnalysisType::mixing_index
-                                            : AnalysisType::kinetic_energy,
+  const Sourced<std::string> type =
+      entry.text("type", std::nullopt,
+                 {"angle_of_repose", "sampler_smh", "mixing_index", "kinetic_energy", "body_load"});
+  a.type = {type.value == "angle_of_repose"  ? AnalysisType::angle_of_repose
+            : type.value == "sampler_smh"    ? AnalysisType::sampler_smh
+            : type.value == "mixing_index"   ? AnalysisType::mixing_index
+            : type.value == "kinetic_energy" ? AnalysisType::kinetic_energy
+                                             : AnalysisType::body_load,
             type.line};
   a.name = read_name(entry, type.value);
   entry.rename(fmt::format("analysis[{}]", a.name.value));
+  // The one option an analysis cannot default: which body's load (checked below by name).
+  if (a.type.value == AnalysisType::body_load && !entry.has("body"))
+    entry.fail("body", "required: the name of a [[bodies]] or [[walls]] entry");
   const Sourced<std::string> at = entry.text("at", "end", {"end", "every_frame"});
   a.at = {at.value == "end" ? AnalysisAt::end : AnalysisAt::every_frame, at.line};
   for (const std::string& key : entry.unread_keys()) a.options[key] = entry.generic(key);

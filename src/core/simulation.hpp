@@ -62,6 +62,13 @@ struct alignas(64) WallLoad {
   Vec3 torque = Vec3::Zero();
 };
 
+// The rate at which the particles work on a wall with this load: for its rigid motion
+// v(x) = v(0) + ω × x, Σ f·v(contact) = F·v(0) + ω·Σ x × f = F·v(0) + ω·τ (τ about the
+// origin). Negative while the wall drives the particles.
+inline double load_power(const WallLoad& load, const Wall& wall) {
+  return load.force.dot(wall.velocity_at(Vec3::Zero())) + wall.angular_velocity().dot(load.torque);
+}
+
 class Simulation {
  public:
   static constexpr int kWallSlots = 4;

@@ -7,6 +7,7 @@ wetmix_test(analysis_tests
     sampler_smh_test.cpp
     mixing_index_test.cpp
     kinetic_energy_test.cpp
+    body_load_test.cpp
     options_json_test.cpp
   LIBS wetmix_analysis nlohmann_json::nlohmann_json Eigen3::Eigen
   LABELS unit analysis)

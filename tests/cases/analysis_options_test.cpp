@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/body_load.hpp"
 #include "analysis/input_error.hpp"
 #include "analysis/options_json.hpp"
 #include "shipped_cases.hpp"
@@ -57,6 +58,9 @@ void parse_options(const cf::AnalysisSpec& a, const std::vector<std::string>& ma
       break;
     case cf::AnalysisType::kinetic_energy:
       an::kinetic_energy_options(options);
+      break;
+    case cf::AnalysisType::body_load:
+      an::body_load_options(options);
       break;
   }
 }

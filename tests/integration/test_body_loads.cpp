@@ -58,23 +58,32 @@ fs::path write_case(const fs::path& dir, bool lift) {
                : "")
       << "[[particles]]\nmaterial = \"ball\"\ndiameter = 0.01\nposition = [0.01, 0.02, 0.0051]\n"
          "velocity = [0.0, 0.0, 0.0]\n"
-         "[output]\nevery = 0.1\n[render]\nenabled = false\n";
+         "[output]\nevery = 0.1\n[render]\nenabled = false\n"
+         "[[analysis]]\ntype = \"body_load\"\nname = \"plate_load\"\nbody = \"plate\"\n"
+         "from = 0.2\n";
   return dir / "case.toml";
 }
 
-wetmix::io::FrameReader run_ball_on_plate(const std::string& name, bool lift) {
+struct BallOnPlate {
+  wetmix::io::FrameReader frames;
+  nlohmann::json load;  // summary.json's body_load entry
+};
+
+BallOnPlate run_ball_on_plate(const std::string& name, bool lift) {
   const auto dir = scratch_dir(name);
   const auto case_file = write_case(dir, lift);
   const auto r = run_wetmix(
       "run '" + case_file.string() + "' --quiet --output '" + (dir / "out").string() + "'", dir);
   EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
-  return wetmix::io::FrameReader(dir / "out");
+  return {wetmix::io::FrameReader(dir / "out"),
+          read_json(dir / "out" / "summary.json")["plate_load"]};
 }
 
 }  // namespace
 
 TEST(BodyLoads, ARestingBallPressesThePlateWithItsWeight) {
-  const auto frames = run_ball_on_plate("loads_rest", false);
+  const auto run = run_ball_on_plate("loads_rest", false);
+  const auto& frames = run.frames;
   ASSERT_EQ(frames.frame_count(), 4u);  // t = 0, 0.1, 0.2, 0.3 s
   EXPECT_FALSE(frames.read(0).bodies.at("plate").load) << "no force before the first step";
   const auto last = frames.read(3).bodies.at("plate");
@@ -88,10 +97,18 @@ TEST(BodyLoads, ARestingBallPressesThePlateWithItsWeight) {
   EXPECT_NEAR(last.load->torque.y(), -kX * fz, 1e-9 * w);
   EXPECT_NEAR(last.load->torque.z(), 0.0, 1e-9 * w);
   EXPECT_EQ(last.load->power, 0.0);  // the plate does not move
+  // The body_load analysis: the frames at 0.2 and 0.3 s, the same loads.
+  EXPECT_EQ(run.load["mean"]["samples"], 2);
+  EXPECT_NEAR(run.load["mean"]["force"][2].get<double>() / -w, 1.0, 1e-6);
+  EXPECT_EQ(run.load["mean"]["power"].get<double>(), 0.0);
+  EXPECT_EQ(run.load["power"].get<double>(), 0.0);
+  EXPECT_EQ(run.load["series"]["time"].size(), 4u);
+  EXPECT_TRUE(run.load["series"]["value"][0].is_null());  // t = 0: no force yet
 }
 
 TEST(BodyLoads, ThePowerOfALiftingPlateIsTheWeightTimesTheContactsSpeed) {
-  const auto frames = run_ball_on_plate("loads_lift", true);
+  const auto run = run_ball_on_plate("loads_lift", true);
+  const auto& frames = run.frames;
   ASSERT_EQ(frames.frame_count(), 4u);
   EXPECT_EQ(frames.read(1).bodies.at("plate").load->power, 0.0);  // t = 0.1 s: not yet turning
   const auto last = frames.read(3).bodies.at("plate");
@@ -103,6 +120,11 @@ TEST(BodyLoads, ThePowerOfALiftingPlateIsTheWeightTimesTheContactsSpeed) {
   EXPECT_NEAR(last.load->power / expected, 1.0, 1e-3);
   // Without its ω·τ part the power would miss the ball's 2 % offset from the origin's y.
   EXPECT_GT(std::abs(last.load->power / (-ball_weight() * kOmega * -kAxisY) - 1.0), 0.015);
+  // The analysis's mean over the frames at 0.2 and 0.3 s, with a at the frame of 0.3 s (the
+  // ball's y moves by 5e-5 of a in between).
+  EXPECT_EQ(run.load["mean"]["samples"], 2);
+  EXPECT_NEAR(run.load["mean"]["power"].get<double>() / expected, 1.0, 1e-3);
+  EXPECT_EQ(run.load["power"].get<double>(), last.load->power);
 }
 
 // The quickstart's 250 pebbles and 2500 sand grains filled at once and left to settle, the
