@@ -47,4 +47,41 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return d;
 }
 
+// Two balls, no gravity: the second flies off at 5 m/s from x = 0.03 m, 0.02 m from the
+// domain's face (out after 4 ms); the first stays at rest.
+inline std::string two_balls_case(const std::string& simulation_extra,
+                                  const std::string& output_every = "0.001") {
+  return R"(name = "two_balls"
+[simulation]
+duration = 0.02
+timestep = 1.0e-6
+gravity = [0.0, 0.0, 0.0]
+threads = 1
+domain = [[-0.05, -0.05, -0.05], [0.05, 0.05, 0.05]]
+)" + simulation_extra +
+         R"(
+[[materials]]
+name = "ball"
+density = 2500.0
+shear_modulus = 1.0e8
+poisson_ratio = 0.25
+[[interactions]]
+materials = ["ball", "ball"]
+restitution = 0.5
+static_friction = 0.3
+[[particles]]
+material = "ball"
+diameter = 0.01
+position = [0.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+[[particles]]
+material = "ball"
+diameter = 0.01
+position = [0.03, 0.0, 0.0]
+velocity = [5.0, 0.0, 0.0]
+[output]
+every = )" +
+         output_every + "\n";
+}
+
 }  // namespace wetmix::testing

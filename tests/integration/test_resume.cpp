@@ -135,36 +135,7 @@ TEST(Resume, RemovedParticlesAreCountedAndTheCountSurvivesAResume) {
   const auto dir = scratch_dir("lost");
   fs::create_directories(dir);
   const fs::path case_file = dir / "case.toml";
-  std::ofstream(case_file) << R"(name = "thrown_out"
-[simulation]
-duration = 0.02
-timestep = 1.0e-6
-gravity = [0.0, 0.0, 0.0]
-threads = 1
-domain = [[-0.05, -0.05, -0.05], [0.05, 0.05, 0.05]]
-lost_particles = "remove"
-[[materials]]
-name = "ball"
-density = 2500.0
-shear_modulus = 1.0e8
-poisson_ratio = 0.25
-[[interactions]]
-materials = ["ball", "ball"]
-restitution = 0.5
-static_friction = 0.3
-[[particles]]
-material = "ball"
-diameter = 0.01
-position = [0.0, 0.0, 0.0]
-velocity = [0.0, 0.0, 0.0]
-[[particles]]
-material = "ball"
-diameter = 0.01
-position = [0.03, 0.0, 0.0]
-velocity = [5.0, 0.0, 0.0]
-[output]
-every = 0.01
-)";
+  std::ofstream(case_file) << two_balls_case("lost_particles = \"remove\"", "0.01");
   const std::string run =
       "run '" + case_file.string() + "' --quiet --output '" + (dir / "out").string() + "'";
   auto r = run_wetmix(run, dir);

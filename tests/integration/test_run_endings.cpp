@@ -18,42 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Two balls, no gravity: the second flies off at 5 m/s from x = 0.03 m, 0.02 m from the
-// domain's face (out after 4 ms); the first stays at rest.
-std::string two_balls(const std::string& simulation_extra) {
-  return R"(name = "two_balls"
-[simulation]
-duration = 0.02
-timestep = 1.0e-6
-gravity = [0.0, 0.0, 0.0]
-threads = 1
-domain = [[-0.05, -0.05, -0.05], [0.05, 0.05, 0.05]]
-)" + simulation_extra +
-         R"(
-[[materials]]
-name = "ball"
-density = 2500.0
-shear_modulus = 1.0e8
-poisson_ratio = 0.25
-[[interactions]]
-materials = ["ball", "ball"]
-restitution = 0.5
-static_friction = 0.3
-[[particles]]
-material = "ball"
-diameter = 0.01
-position = [0.0, 0.0, 0.0]
-velocity = [0.0, 0.0, 0.0]
-[[particles]]
-material = "ball"
-diameter = 0.01
-position = [0.03, 0.0, 0.0]
-velocity = [5.0, 0.0, 0.0]
-[output]
-every = 0.001
-)";
-}
-
 RunResult run_case_text(const fs::path& dir, const std::string& text) {
   fs::create_directories(dir);
   std::ofstream(dir / "case.toml") << text;
@@ -77,7 +41,7 @@ void sleep_ms(int ms) {
 
 TEST(RunEndings, AParticleLeavingTheDomainFailsTheRunAfterACheckpoint) {
   const auto dir = scratch_dir("ending_lost");
-  const auto r = run_case_text(dir, two_balls(""));
+  const auto r = run_case_text(dir, two_balls_case(""));
   EXPECT_EQ(r.exit_code, 1) << r.stderr_text;
   EXPECT_NE(r.stderr_text.find("particle 1 at t = 0.004"), std::string::npos) << r.stderr_text;
   EXPECT_NE(r.stderr_text.find("left the domain"), std::string::npos) << r.stderr_text;
@@ -96,8 +60,8 @@ TEST(RunEndings, AParticleLeavingTheDomainFailsTheRunAfterACheckpoint) {
 TEST(RunEndings, ASettledBedEndsTheRunEarly) {
   const auto dir = scratch_dir("ending_settled");
   const auto r = run_case_text(
-      dir, two_balls("lost_particles = \"remove\"\n"
-                     "settle = { kinetic_energy_per_particle = 1.0e-12, after = 0.005 }"));
+      dir, two_balls_case("lost_particles = \"remove\"\n"
+                          "settle = { kinetic_energy_per_particle = 1.0e-12, after = 0.005 }"));
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   const auto s = read_json(dir / "out" / "summary.json");
   EXPECT_EQ(s["status"], "settled");
