@@ -99,13 +99,11 @@ nlohmann::json AnalysisRunner::evaluate(const Entry& e, const core::Simulation& 
 // The last step's load on the named wall or body; null before the first step.
 nlohmann::json AnalysisRunner::body_load(const Entry& e, const core::Simulation& sim) const {
   const std::string body = analysis::body_load_options(e.options).body;
-  const auto& loads = sim.wall_loads();
   for (std::size_t w = 0; w < sim.walls().size(); ++w) {
     if (sim.walls()[w]->name() != body) continue;
-    if (sim.step_count() == 0 || w >= loads.size()) return nullptr;
-    const core::WallLoad& l = loads[w];
-    return analysis::BodyLoadSample{sim.time(), l.force, l.torque,
-                                    core::load_power(l, *sim.walls()[w])};
+    const auto l = sim.last_load(w);
+    if (!l) return nullptr;
+    return analysis::BodyLoadSample{sim.time(), l->force, l->torque, l->power};
   }
   throw std::logic_error("body_load: no wall named " + body);  // the case checked the name
 }

@@ -29,16 +29,13 @@ struct RunOutputs::Impl {
   // Poses, and the loads of the last step (none at step 0: no force has been computed yet).
   std::vector<io::BodyPose> poses(const core::Simulation& sim) const {
     std::vector<io::BodyPose> out;
-    const auto& loads = sim.wall_loads();
     for (int w : setup.body_walls) {
       const auto* b = dynamic_cast<const core::MeshWall*>(sim.walls()[w].get());
       io::BodyPose& pose = out.emplace_back();
       pose.name = b->name();
       pose.rotation = b->pose().rotation;
       pose.translation = b->pose().translation;
-      if (sim.step_count() == 0 || static_cast<std::size_t>(w) >= loads.size()) continue;
-      const core::WallLoad& l = loads[w];
-      pose.load = io::BodyLoad{l.force, l.torque, core::load_power(l, *b)};
+      if (const auto l = sim.last_load(w)) pose.load = io::BodyLoad{l->force, l->torque, l->power};
     }
     return out;
   }

@@ -69,6 +69,14 @@ inline double load_power(const WallLoad& load, const Wall& wall) {
   return load.force.dot(wall.velocity_at(Vec3::Zero())) + wall.angular_velocity().dot(load.torque);
 }
 
+// One wall's load after a step, with the power it took (load_power): what the frames
+// (bodies/<name>/…) and the body_load analysis report.
+struct WallLoadSample {
+  Vec3 force;
+  Vec3 torque;
+  double power;
+};
+
 class Simulation {
  public:
   static constexpr int kWallSlots = 4;
@@ -101,6 +109,12 @@ class Simulation {
   std::size_t pair_count() const { return list_.size(); }
   std::size_t contact_count() const;
   const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
+  // Wall w's load of the last step; none before the first step (no force computed yet).
+  std::optional<WallLoadSample> last_load(std::size_t w) const {
+    if (steps_ == 0 || w >= wall_loads_.size()) return std::nullopt;
+    const WallLoad& l = wall_loads_[w];
+    return WallLoadSample{l.force, l.torque, load_power(l, *walls_[w])};
+  }
 
   double kinetic_energy() const;  // translational + rotational
   // Particles removed for leaving the domain (remove_outside), per material.
