@@ -127,12 +127,22 @@ void Simulation::split_kicks() {
   }
 }
 
+std::array<std::uint32_t, 2> Simulation::kick_range(int thread, int threads) const {
+  const auto& pt = partition_;
+  const auto n = static_cast<std::uint32_t>(store_.size());
+  const bool split = pt.valid && threads == config_.threads &&
+                     pt.kick_first.size() == static_cast<std::size_t>(threads) + 1 &&
+                     pt.kick_first.back() == n;
+  if (split) return {pt.kick_first[thread], pt.kick_first[thread + 1]};
+  return {static_cast<std::uint32_t>(std::uint64_t{n} * thread / threads),
+          static_cast<std::uint32_t>(std::uint64_t{n} * (thread + 1) / threads)};
+}
+
 void Simulation::forces_and_kick(double h) {
   if (!partition_.valid) partition_pairs();
   if (!spheres_valid_) refresh_spheres();
   expire_far_walls();
   const int parts = config_.threads;
-  const auto n = static_cast<std::uint32_t>(store_.size());
   int bad = 0;
 #pragma omp parallel num_threads(parts) reduction(| : bad)
   {
@@ -152,12 +162,7 @@ void Simulation::forces_and_kick(double h) {
     // (split_kicks; equal counts if the runtime gave fewer threads than parts):
     // the spilled shares, then the closing half kick. Each particle is written
     // by one thread only; the parts are all complete.
-    const bool split = stride == parts && partition_.kick_first.back() == n;
-    const std::uint32_t lo = split ? partition_.kick_first[thread]
-                                   : static_cast<std::uint32_t>(std::uint64_t{n} * thread / stride);
-    const std::uint32_t hi =
-        split ? partition_.kick_first[thread + 1]
-              : static_cast<std::uint32_t>(std::uint64_t{n} * (thread + 1) / stride);
+    const auto [lo, hi] = kick_range(thread, stride);
     add_spills(lo, hi);
     const StateFilter filter = state_filter();
     for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {

@@ -16,7 +16,7 @@ void PairList::resize(std::size_t n) {
 std::int64_t NeighborGrid::cell_index(const Vec3& x) const {
   std::array<std::int64_t, 3> c{};
   for (int d = 0; d < 3; ++d) {
-    c[d] = static_cast<std::int64_t>(std::floor((x[d] - origin_[d]) / cell_));
+    c[d] = static_cast<std::int64_t>(std::floor((x[axis_[d]] - origin_[d]) / cell_));
     c[d] = std::clamp<std::int64_t>(c[d], 0, dims_[d] - 1);
   }
   return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0];
@@ -31,17 +31,23 @@ void NeighborGrid::sort(ParticleStore& store, double cell_size) {
     hi = hi.cwiseMax(x);
   }
   cell_ = cell_size;
+  // The longest extent varies slowest: a cut between index ranges (the threads'
+  // parts, partition_pairs) then crosses the smallest slab of the charge.
+  const Vec3 extent = hi - lo;
+  axis_ = {0, 1, 2};
+  std::stable_sort(axis_.begin(), axis_.end(), [&](int a, int b) { return extent[a] < extent[b]; });
   // Bound the cell count (a stray particle far away must not allocate a huge grid).
   const double max_cells = 8.0 * static_cast<double>(n) + 64.0;
   for (;;) {
     double total = 1.0;
-    for (int d = 0; d < 3; ++d) total *= std::floor((hi[d] - lo[d]) / cell_) + 1.0;
+    for (int d = 0; d < 3; ++d) total *= std::floor(extent[d] / cell_) + 1.0;
     if (total <= max_cells) break;
     cell_ *= 1.25;
   }
-  origin_ = lo;
-  for (int d = 0; d < 3; ++d)
-    dims_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / cell_)) + 1;
+  for (int d = 0; d < 3; ++d) {
+    origin_[d] = lo[axis_[d]];
+    dims_[d] = static_cast<std::int64_t>(std::floor(extent[axis_[d]] / cell_)) + 1;
+  }
   const std::size_t cells = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);
 
   // Counting sort by cell.

@@ -34,8 +34,8 @@ struct PairList {
 
 class NeighborGrid {
  public:
-  // Sorts the particles into cell order (reordering `store`) and returns the
-  // permutation: new index k holds old index order()[k].
+  // Sorts the particles into cell order (reordering `store`), the cloud's longest
+  // extent varying slowest; order(): new index k holds old index order()[k].
   void sort(ParticleStore& store, double cell_size);
   // Lists all pairs with |xi − xj| < Ri + Rj + extra (cell_size of the last
   // sort must be ≥ 2 R_max + extra), in PairList's block order (the same for any
@@ -48,7 +48,8 @@ class NeighborGrid {
   using Pairs = std::vector<std::array<std::uint32_t, 2>>;
   Vec3 origin_ = Vec3::Zero();
   double cell_ = 1.0;
-  std::array<std::int64_t, 3> dims_{1, 1, 1};
+  std::array<std::int64_t, 3> dims_{1, 1, 1};  // along axis_[0] (fastest), [1], [2] (slowest)
+  std::array<int, 3> axis_{0, 1, 2};
   std::vector<std::uint32_t> cell_start_;  // per cell, first particle; size cells + 1
   std::vector<std::uint32_t> cell_of_;     // per particle (before sort: scratch)
   std::vector<std::uint32_t> order_;

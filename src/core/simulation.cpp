@@ -215,20 +215,25 @@ bool Simulation::kick_and_drift(double h) {
   auto& s = store_;
   spheres_.resize(n);  // allocates only when particles were added
   int moved = 0, outside = 0;
-#pragma omp parallel for num_threads(config_.threads) reduction(| : moved, outside) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    kick(i, h);
-    const Vec3 x = s.position[i] + dt * s.velocity[i];
-    s.position[i] = x;
-    spheres_[i] << x, s.radius[i];
-    s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
-    s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
-    s.force[i].setZero();
-    s.torque[i].setZero();
-    s.rolling_torque[i].setZero();
-    s.rolling_resistance[i] = 0.0;
-    if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
-    if (watch_domain) outside |= !config_.domain->contains(x);
+  // Each particle's two half kicks run on one thread (kick_range): its lines stay
+  // in that core's cache (1 % on two threads, docs/performance.md round 12).
+#pragma omp parallel num_threads(config_.threads) reduction(| : moved, outside)
+  {
+    const auto [lo, hi] = kick_range(omp_get_thread_num(), omp_get_num_threads());
+    for (std::uint32_t i = lo; i < hi; ++i) {
+      kick(i, h);
+      const Vec3 x = s.position[i] + dt * s.velocity[i];
+      s.position[i] = x;
+      spheres_[i] << x, s.radius[i];
+      s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
+      s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
+      s.force[i].setZero();
+      s.torque[i].setZero();
+      s.rolling_torque[i].setZero();
+      s.rolling_resistance[i] = 0.0;
+      if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
+      if (watch_domain) outside |= !config_.domain->contains(x);
+    }
   }
   outside_pending_ = outside != 0;
   spheres_valid_ = true;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -228,6 +229,9 @@ class Simulation {
   void forces_and_kick(double h);
   // Opening half kick and drift; true when a particle moved beyond half the skin.
   bool kick_and_drift(double h);
+  // The particles [lo, hi) thread `thread` of `threads` kicks: the closing kick's
+  // split (split_kicks) when it fits, else equal counts.
+  std::array<std::uint32_t, 2> kick_range(int thread, int threads) const;
   void clear_own_forces(int part);
   void pair_forces(int part);
   // One particle's share of a pair: its own part writes the arrays, a later

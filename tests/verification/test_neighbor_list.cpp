@@ -7,6 +7,8 @@
 // first within each block, each group by lower index; the same list on any thread count.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -106,6 +108,31 @@ TEST(NeighborList, PolydisperseCloudMatchesBruteForce) {
   std::set<IdPair> listed;
   for (const auto& [a, b] : list.pairs) listed.insert({s.id[a], s.id[b]});
   EXPECT_EQ(listed.size(), list.size()) << "a pair listed twice";
+  EXPECT_EQ(listed, expected);
+}
+
+// A bar of sand long along y (a mixer's charge along its shaft): the sort makes the longest
+// extent vary slowest, so the particles come in order of their y cell, and a cut between two
+// index ranges (the threads' parts) crosses the bar's smallest section; the list stays exact.
+TEST(NeighborList, SortPutsTheLongestExtentSlowest) {
+  core::ParticleStore s;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 3000; ++k)
+    s.add(Vec3(0.06 * u(rng), 0.5 * u(rng), 0.04 * u(rng)), 0.0025, 2500.0, 0);
+  const double extra = 0.0015, cell = 2 * 0.0025 + extra;
+  const std::set<IdPair> expected = brute_force(s, extra);
+  core::NeighborGrid grid;
+  grid.sort(s, cell);
+  double y_min = s.position[0].y();
+  for (const auto& x : s.position) y_min = std::min(y_min, x.y());
+  const auto y_cell = [&](std::size_t i) { return std::floor((s.position[i].y() - y_min) / cell); };
+  for (std::size_t i = 1; i < s.size(); ++i)
+    ASSERT_LE(y_cell(i - 1), y_cell(i)) << "particle " << i << " out of y order";
+  core::PairList list;
+  grid.build_pairs(s, extra, 2, list);
+  std::set<IdPair> listed;
+  for (const auto& [a, b] : list.pairs) listed.insert({s.id[a], s.id[b]});
   EXPECT_EQ(listed, expected);
 }
 
