@@ -3,7 +3,7 @@
 // one SIMD operation over the lanes (Eigen's packets: 8 doubles with AVX-512).
 // The same formulas, in the same order, as HertzMindlin::normal/tangential and
 // RollingFriction::type_a/cdt called through Effects::evaluate (their sources:
-// paper eq. 1–4, physics.md §1–2); branches become per-lane selects.
+// paper eq. 1–4, physics.md §1–2); branches become per-lane blends (pick).
 // tests/models/test_contact_batch.cpp checks every lane against that scalar path.
 #pragma once
 
@@ -57,7 +57,8 @@ struct ContactBatch {
   // caller treats it as separated (Effects::evaluate's other branch).
   void compute(double dt) {
     const A dist = (dx * dx + dy * dy + dz * dz).sqrt();
-    const A nx = dx / dist, ny = dy / dist, nz = dz / dist;
+    const A inv_dist = dist.inverse();  // one division, not three (divisions are slow in SIMD)
+    const A nx = dx * inv_dist, ny = dy * inv_dist, nz = dz * inv_dist;
     const A touch = ra + rb;
     overlap = touch - dist;
     const A li = ra - 0.5 * overlap, lj = rb - 0.5 * overlap;
@@ -90,6 +91,18 @@ struct ContactBatch {
   }
 
  private:
+  // Lane l of `then` where cond holds, else of `other`. Eigen 3.4's select has no
+  // packet path: it branches per lane and evaluates its operands per lane (scalar
+  // divisions and roots). Here both operands are whole arrays, computed in SIMD
+  // (the lanes not taken may hold inf or NaN, never used), and the loop becomes a
+  // masked blend. The same bits as select: IEEE division and root round alike.
+  template <class Cond>
+  static A pick(const Cond& cond, const A& then, const A& other) {
+    A out;
+    for (int l = 0; l < Lanes; ++l) out[l] = cond.coeff(l) ? then[l] : other[l];
+    return out;
+  }
+
   // HertzMindlin::tangential; Ft is left in fx, fy, fz.
   void tangential(double dt, const A& nx, const A& ny, const A& nz, const A& rvx, const A& rvy,
                   const A& rvz, const A& ux, const A& uy, const A& uz, const A& a, const A& root,
@@ -99,34 +112,36 @@ struct ContactBatch {
     const A sn = sx * nx + sy * ny + sz * nz;
     sx -= sn * nx, sy -= sn * ny, sz -= sn * nz;
     const A new2 = sx * sx + sy * sy + sz * sz;
-    const A turn = (new2 > 0.0).select((old2 / new2).sqrt(), A::Ones());
+    const A turn = pick(new2 > 0.0, (old2 / new2).sqrt(), A::Ones());
     sx = sx * turn + (rvx - rn * nx) * dt;
     sy = sy * turn + (rvy - rn * ny) * dt;
     sz = sz * turn + (rvz - rn * nz) * dt;
     const A st = 8.0 * g_star * a;
-    const A fn = (cap_contact > 0.0).select(elastic + damping, elastic);
+    const A fn = pick(cap_contact > 0.0, elastic + damping, elastic);
     const A limit = mu_s * fn.max(0.0);
     const A gt = td * root;
     const A trx = -st * sx - gt * ux, try_ = -st * sy - gt * uy, trz = -st * sz - gt * uz;
     const A f2 = trx * trx + try_ * try_ + trz * trz;
     const auto slip = f2 > limit * limit;
-    const A scale = slip.select(limit / f2.sqrt(), A::Ones());
+    const A scale = pick(slip, limit * f2.rsqrt(), A::Ones());
     fx = trx * scale, fy = try_ * scale, fz = trz * scale;
-    sx = slip.select(-fx / st, sx), sy = slip.select(-fy / st, sy), sz = slip.select(-fz / st, sz);
+    const A inv_st = -st.inverse();
+    sx = pick(slip, fx * inv_st, sx), sy = pick(slip, fy * inv_st, sy),
+    sz = pick(slip, fz * inv_st, sz);
   }
 
   // RollingFriction on the elastic Hertz force: type A μr Fn l per particle,
   // CDT τ = μr Fn R* ω_rel,t/|ω_rel| (zero when ω_rel = 0).
   void rolling(const A& nx, const A& ny, const A& nz, const A& li, const A& lj, const A& r_eff,
                const A& elastic) {
-    const A on = (elastic > 0.0).select(mu_r, A::Zero());
-    const A type_a = (cdt > 0.0).select(A::Zero(), on);
+    const A on = pick(elastic > 0.0, mu_r, A::Zero());
+    const A type_a = pick(cdt > 0.0, A::Zero(), on);
     res_i = type_a * elastic * li;
     res_j = type_a * elastic * lj;
     const A wx = wax - wbx, wy = way - wby, wz = waz - wbz;
     const A len = (wx * wx + wy * wy + wz * wz).sqrt();
     const A wn = wx * nx + wy * ny + wz * nz;
-    const A use = (cdt > 0.0 && len > 0.0).select(on, A::Zero());
+    const A use = pick(cdt > 0.0 && len > 0.0, on, A::Zero());
     const A c = (use * elastic * r_eff / len.max(1e-300));
     taux = c * (wx - wn * nx), tauy = c * (wy - wn * ny), tauz = c * (wz - wn * nz);
   }
