@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/kick.hpp"
 #include "core/simulation.hpp"
 
 namespace wetmix::core {

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/kick.hpp"
+
 namespace wetmix::core {
 
 using models::ContactKinematics;
@@ -175,33 +177,6 @@ void Simulation::remove_outside() {
   store_.reorder(keep);
   move_wall_slots(keep);
   far_walls_.clear();  // per index; the next force pass starts them afresh
-}
-
-void Simulation::kick(std::size_t i, double h) {
-  auto& s = store_;
-  s.velocity[i] += h * (s.force[i] * s.inv_mass[i] + config_.gravity);
-  Vec3 w = s.omega[i] + h * s.inv_inertia[i] * s.torque[i];
-  // CDT torques may stop the spin component they oppose, never reverse it: with
-  // u = d/|d| and ω·u < 0, a change |d| > −ω·u only removes ω's component along u.
-  // Multiplied through by |d| (no square root): ω·d < 0 and |d|² > −ω·d, then
-  // ω −= (ω·d/|d|²) d.
-  // One update for both cases: ω + f d with f = −ω·d/|d|² when it stops, else
-  // 1, which is ω + d, and ω itself when no CDT torque acts (d = 0). GCC still
-  // branches around the division; a bit-mask select without branches measured
-  // the same (docs/performance.md, round 7).
-  const Vec3 d = h * s.inv_inertia[i] * s.rolling_torque[i];
-  const double dn2 = d.squaredNorm();  // 0 unless CDT acts
-  const double along = w.dot(d);       // |d| (ω·u)
-  const bool stop = (along < 0.0) & (dn2 > -along);
-  const double f = stop ? -(along / dn2) : 1.0;  // stop implies dn2 > 0
-  w += f * d;
-  // Type A: the summed magnitude acts against the current spin (physics.md §2 guard).
-  const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
-  if (m > 0.0) {
-    const double wn = w.norm();
-    w = wn <= m ? Vec3::Zero() : Vec3(w * (1.0 - m / wn));
-  }
-  s.omega[i] = w;
 }
 
 bool Simulation::kick_and_drift(double h) {

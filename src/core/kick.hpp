@@ -1,0 +1,38 @@
+// Simulation::kick, inline: both of a step's half kicks call it once per
+// particle, in kick_and_drift (simulation.cpp) and in the closing pass of
+// forces_and_kick (contact_forces.cpp); as a call it kept the loops from
+// holding the arrays and constants in registers.
+#pragma once
+
+#include "core/simulation.hpp"
+
+namespace wetmix::core {
+
+inline void Simulation::kick(std::size_t i, double h) {
+  auto& s = store_;
+  s.velocity[i] += h * (s.force[i] * s.inv_mass[i] + config_.gravity);
+  Vec3 w = s.omega[i] + h * s.inv_inertia[i] * s.torque[i];
+  // CDT torques may stop the spin component they oppose, never reverse it: with
+  // u = d/|d| and ω·u < 0, a change |d| > −ω·u only removes ω's component along u.
+  // Multiplied through by |d| (no square root): ω·d < 0 and |d|² > −ω·d, then
+  // ω −= (ω·d/|d|²) d.
+  // One update for both cases: ω + f d with f = −ω·d/|d|² when it stops, else
+  // 1, which is ω + d, and ω itself when no CDT torque acts (d = 0). GCC still
+  // branches around the division; a bit-mask select without branches measured
+  // the same (docs/performance.md, round 7).
+  const Vec3 d = h * s.inv_inertia[i] * s.rolling_torque[i];
+  const double dn2 = d.squaredNorm();  // 0 unless CDT acts
+  const double along = w.dot(d);       // |d| (ω·u)
+  const bool stop = (along < 0.0) & (dn2 > -along);
+  const double f = stop ? -(along / dn2) : 1.0;  // stop implies dn2 > 0
+  w += f * d;
+  // Type A: the summed magnitude acts against the current spin (physics.md §2 guard).
+  const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
+  if (m > 0.0) {
+    const double wn = w.norm();
+    w = wn <= m ? Vec3::Zero() : Vec3(w * (1.0 - m / wn));
+  }
+  s.omega[i] = w;
+}
+
+}  // namespace wetmix::core
