@@ -51,6 +51,7 @@ void Simulation::prepare_batch() {
   const std::size_t count = pairs_.material_count();
   batch_constants_.assign(count * count, {});
   batchable_ = config_.batched_contacts && pairs_.max_range() == 0.0;
+  batch_cdt_ = batch_type_a_ = false;
   for (std::size_t a = 0; a < count; ++a)
     for (std::size_t b = 0; b < count; ++b) {
       const models::PairModel& pm = pairs_.get(static_cast<int>(a), static_cast<int>(b));
@@ -66,6 +67,8 @@ void Simulation::prepare_batch() {
       c.cap_contact = hm.cap == models::HertzMindlin::CapForce::Contact;
       c.mu_r = rolling ? rf.mu_r : 0.0;
       c.cdt = rolling && rf.model == Model::Cdt;
+      batch_cdt_ = batch_cdt_ || c.cdt;
+      batch_type_a_ = batch_type_a_ || (rolling && !c.cdt);
     }
 }
 
@@ -78,10 +81,9 @@ void Simulation::pair_forces_batched(int part) {
   std::size_t lane_pair[Batch::lanes];
   const std::size_t last = list_.pairs.empty() ? 0 : list_.pairs.size() - 1;
   int filled = 0;
-  // Computes the filled lanes (the rest repeat lane 0) and adds their shares.
-  auto flush = [&] {
-    x.pad(filled);
-    x.compute(config_.dt);
+  // Adds the filled lanes' shares; the rolling torques only with a CDT pair, the
+  // type A magnitudes only with a type A pair (batch_cdt_, batch_type_a_).
+  auto add_lanes = [&](auto rolling, auto resistance) {
     for (int l = 0; l < filled; ++l) {
       const std::size_t p = lane_pair[l];
       const auto [ia, ib] = list_.pairs[p];
@@ -94,9 +96,21 @@ void Simulation::pair_forces_batched(int part) {
       std::get<kHertz>(state).spring = Vec3(x.sx[l], x.sy[l], x.sz[l]);
       list_.holds_state[p] = 1;
       const Vec3 f(x.fx[l], x.fy[l], x.fz[l]), tau(x.taux[l], x.tauy[l], x.tauz[l]);
-      add_share(b, own_end, ia, f, Vec3(x.tix[l], x.tiy[l], x.tiz[l]), -tau, x.res_i[l]);
-      add_share(b, own_end, ib, -f, Vec3(x.tjx[l], x.tjy[l], x.tjz[l]), tau, x.res_j[l]);
+      constexpr bool r = decltype(rolling)::value, m = decltype(resistance)::value;
+      add_share<r, m>(b, own_end, ia, f, Vec3(x.tix[l], x.tiy[l], x.tiz[l]), -tau, x.res_i[l]);
+      add_share<r, m>(b, own_end, ib, -f, Vec3(x.tjx[l], x.tjy[l], x.tjz[l]), tau, x.res_j[l]);
     }
+  };
+  // Computes the filled lanes (the rest repeat lane 0) and adds their shares.
+  auto flush = [&] {
+    x.pad(filled);
+    x.compute(config_.dt);
+    if (!batch_type_a_)
+      add_lanes(std::bool_constant<true>{}, std::bool_constant<false>{});
+    else if (!batch_cdt_)
+      add_lanes(std::bool_constant<false>{}, std::bool_constant<true>{});
+    else
+      add_lanes(std::bool_constant<true>{}, std::bool_constant<true>{});
     filled = 0;
   };
   for (std::size_t p = partition_.first_pair[part]; p < partition_.first_pair[part + 1]; ++p) {

@@ -205,6 +205,10 @@ class Simulation {
   // every pair is Hertz–Mindlin with at most type A or CDT rolling friction.
   std::vector<PairBatch::Constants> batch_constants_;
   bool batchable_ = false;
+  // Whether any pair's rolling friction is CDT / type A: the batch adds only
+  // the shares that can be non-zero (the others are ±0, which leave every sum's
+  // bits as they are: no sum that starts at +0 becomes −0).
+  bool batch_cdt_ = false, batch_type_a_ = false;
   std::vector<WallLoad> wall_loads_;
 
   double time_ = 0.0;
@@ -236,14 +240,19 @@ class Simulation {
   void pair_forces(int part);
   // One particle's share of a pair: its own part writes the arrays, a later
   // part's particle goes to the part's spill buffer.
+  template <bool Rolling = true, bool Resistance = true>
   void add_share(ThreadBuffers& b, std::uint32_t own_end, std::uint32_t i, const Vec3& f,
                  const Vec3& t, const Vec3& r, double m) {
     auto& s = store_;
     if (i < own_end) {
-      s.force[i] += f, s.torque[i] += t, s.rolling_torque[i] += r, s.rolling_resistance[i] += m;
+      s.force[i] += f, s.torque[i] += t;
+      if constexpr (Rolling) s.rolling_torque[i] += r;
+      if constexpr (Resistance) s.rolling_resistance[i] += m;
     } else {
       const std::uint32_t k = i - own_end;
-      b.force[k] += f, b.torque[k] += t, b.rolling[k] += r, b.resistance[k] += m;
+      b.force[k] += f, b.torque[k] += t;
+      if constexpr (Rolling) b.rolling[k] += r;
+      if constexpr (Resistance) b.resistance[k] += m;
     }
   }
   // The same for tables whose every pair the SIMD batch covers (pair_batch.cpp).
