@@ -8,6 +8,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -221,6 +222,41 @@ TEST(ContactBatch, APileSettlesAsWithTheOneContactPath) {
   // a frictional pile; a wrong force would move grains by their size.
   EXPECT_LT(worst_difference(batched, scalar), 1e-9);
   EXPECT_GT(worst_difference(batched, scalar), 0.0);  // the two paths really differ in code
+}
+
+// CDT through the batch: two touching grains, one spinning about an axis across the normal,
+// one step on each path. The spins agree to round-off, and the CDT torque has changed them by
+// far more than that (a batch that dropped the rolling torques fails the first check).
+std::array<Vec3, 2> spins_after_one_cdt_step(bool batched) {
+  const core::Material sand = testing::material("sand", 2 * 1e8 * 1.25, 0.25, 2500.0);
+  const std::vector<core::Material> mats{sand};
+  const double r = 0.0025;
+  core::SimulationConfig cfg;
+  cfg.dt = 0.2 * core::rayleigh_time(r, 2500, 1e8, 0.25);
+  cfg.batched_contacts = batched;
+  testing::Contact contact{0.5, 0.5, 0.4, 500.0};
+  core::Simulation sim(
+      mats,
+      testing::pair_table(mats, testing::effects({"hertz_mindlin", "rolling_friction"}), contact,
+                          {{"rolling_friction", {{"model", "cdt"}}}}),
+      cfg);
+  EXPECT_EQ(sim.contacts_batched(), batched);
+  sim.add_particle(Vec3::Zero(), r, 0, Vec3::Zero(), Vec3(0.0, 40.0, 0.0));
+  sim.add_particle(Vec3(0.0, 0.0, 1.999 * r), r, 0, Vec3::Zero(), Vec3::Zero());
+  sim.run(1);
+  std::array<Vec3, 2> out;
+  const auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = p.omega[i];
+  return out;
+}
+
+TEST(ContactBatch, CdtTorquesReachTheGrainsAsOnTheOneContactPath) {
+  const auto batched = spins_after_one_cdt_step(true);
+  const auto scalar = spins_after_one_cdt_step(false);
+  const Vec3 initial(0.0, 40.0, 0.0);
+  const double change = (scalar[0] - initial).norm() + scalar[1].norm();
+  ASSERT_GT(change, 1e-3);  // the contact's torques act within the step
+  for (int k = 0; k < 2; ++k) EXPECT_LT((batched[k] - scalar[k]).norm(), 1e-9 * change) << k;
 }
 
 TEST(ContactBatch, TablesWithCohesionKeepTheOneContactPath) {
