@@ -176,18 +176,26 @@ TEST(ContactBatch, EveryLaneMatchesTheOneContactPath) {
 // with the one-contact path: the same trajectory to round-off. (Not CDT here: its torque
 // direction ω_rel/|ω_rel| is ill-conditioned for grains nearly at rest, so a one-ulp
 // difference becomes 1e-7 m within 30 steps in either path; the lane test covers CDT.)
-std::vector<Vec3> settle(bool batched, const std::vector<std::size_t>& enabled, bool* used) {
-  const core::Material sand = testing::material("sand", 2 * 1e8 * 1.25, 0.25, 2500.0);
-  const std::vector<core::Material> mats{sand};
-  const double r = 0.0025;
+constexpr double kRadius = 0.0025;
+
+// Sand grains of radius kRadius (E = 2.5e8 Pa, ν 0.25) at 0.2 T_R, with the given effects,
+// rolling friction model and coefficient, on the batch or the one-contact path.
+core::Simulation sand_engine(bool batched, const std::vector<std::size_t>& enabled,
+                             const char* rolling_model, double mu_r) {
+  const std::vector<core::Material> mats{testing::material("sand", 2 * 1e8 * 1.25, 0.25, 2500.0)};
   core::SimulationConfig cfg;
-  cfg.dt = 0.2 * core::rayleigh_time(r, 2500, 1e8, 0.25);
+  cfg.dt = 0.2 * core::rayleigh_time(kRadius, 2500, 1e8, 0.25);
   cfg.batched_contacts = batched;
-  testing::Contact contact{0.5, 0.5, 0.2, 500.0};
-  core::Simulation sim(
-      mats,
-      testing::pair_table(mats, enabled, contact, {{"rolling_friction", {{"model", "type_a"}}}}),
-      cfg);
+  testing::Contact contact{0.5, 0.5, mu_r, 500.0};
+  return core::Simulation(mats,
+                          testing::pair_table(mats, enabled, contact,
+                                              {{"rolling_friction", {{"model", rolling_model}}}}),
+                          cfg);
+}
+
+std::vector<Vec3> settle(bool batched, const std::vector<std::size_t>& enabled, bool* used) {
+  const double r = kRadius;
+  core::Simulation sim = sand_engine(batched, enabled, "type_a", 0.2);
   *used = sim.contacts_batched();
   sim.add_wall(std::make_unique<core::PlaneWall>("floor", 0, Vec3::Zero(), Vec3::UnitZ()));
   std::mt19937 rng(3);
@@ -228,18 +236,9 @@ TEST(ContactBatch, APileSettlesAsWithTheOneContactPath) {
 // one step on each path. The spins agree to round-off, and the CDT torque has changed them by
 // far more than that (a batch that dropped the rolling torques fails the first check).
 std::array<Vec3, 2> spins_after_one_cdt_step(bool batched) {
-  const core::Material sand = testing::material("sand", 2 * 1e8 * 1.25, 0.25, 2500.0);
-  const std::vector<core::Material> mats{sand};
-  const double r = 0.0025;
-  core::SimulationConfig cfg;
-  cfg.dt = 0.2 * core::rayleigh_time(r, 2500, 1e8, 0.25);
-  cfg.batched_contacts = batched;
-  testing::Contact contact{0.5, 0.5, 0.4, 500.0};
-  core::Simulation sim(
-      mats,
-      testing::pair_table(mats, testing::effects({"hertz_mindlin", "rolling_friction"}), contact,
-                          {{"rolling_friction", {{"model", "cdt"}}}}),
-      cfg);
+  const double r = kRadius;
+  core::Simulation sim =
+      sand_engine(batched, testing::effects({"hertz_mindlin", "rolling_friction"}), "cdt", 0.4);
   EXPECT_EQ(sim.contacts_batched(), batched);
   sim.add_particle(Vec3::Zero(), r, 0, Vec3::Zero(), Vec3(0.0, 40.0, 0.0));
   sim.add_particle(Vec3(0.0, 0.0, 1.999 * r), r, 0, Vec3::Zero(), Vec3::Zero());
