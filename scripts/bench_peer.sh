@@ -7,6 +7,10 @@
 #        at 2 threads/ranks, so that both codes see the same machine load (the "median" of an
 #        even count is the lower middle run).
 #        SKIN=metres (default 0.0015, the case's 0.3 × the smallest diameter): both codes' skin.
+#        FROM_CHECKPOINT=checkpoint.h5 of a cases/mixer run (e.g. long_runs/mixer_r12's, its
+#        charge settled and the shaft turning after 7 s): both codes start from its particles
+#        (scripts/bench_state_from_checkpoint.py) on the case's own timeline, instead of from
+#        the default state (the shortened timeline at 0.35 s, the sand still settling).
 # Needs liggghts and mpirun (scripts/setup.sh --with-peer). Prints every run's particle-steps
 # per wall second and per CPU second (rank 0 / all threads), then per thread count the best
 # and the median run of each code and their ratios. On a shared (virtual) machine the same
@@ -32,6 +36,15 @@ uptime
 # The state of scripts/bench.sh (the shipped physics on a shortened timeline), timed with the
 # peer's model: CDT rolling friction, e = 0.051 where the case has 0.05 (LIGGGHTS needs e > 0.05).
 timeline=(--set fill.sand.start=0.06 --set bodies.shaft.motion.0.start=0.2)
+state=$states/mixer.data
+until=0.35
+if [[ -n ${FROM_CHECKPOINT:-} ]]; then
+  timeline=()
+  state=$states/mixer_from_checkpoint.data
+  /usr/bin/python3 scripts/bench_state_from_checkpoint.py "$FROM_CHECKPOINT" "$state" \
+    --case cases/mixer/case.toml
+  until=$(sed -n '1s/.* time \([^ ]*\) .*/\1/p' "$state")
+fi
 peer=(--time-set model.rolling_friction.model=cdt
   --time-set interactions.sand-sand.restitution=0.051
   --time-set interactions.sand-wall.restitution=0.051)
@@ -43,8 +56,8 @@ field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<< "$2"; }
 : > "$work/liggghts.txt"
 
 run_wetmix() {  # threads [steps warmup]; the first call also prepares the state
-  "$bench" cases/mixer/case.toml --label mixer_cdt --state "$states/mixer.data" --until 0.35 \
-    "${timeline[@]}" "${peer[@]}" --steps "${2:-$steps}" --warmup "${3:-$warmup}" --threads "$1" \
+  "$bench" cases/mixer/case.toml --label mixer_cdt --state "$state" --until "$until" \
+    ${timeline[@]+"${timeline[@]}"} "${peer[@]}" --steps "${2:-$steps}" --warmup "${3:-$warmup}" --threads "$1" \
     --export-meshes "$work/meshes" | tee -a "$work/wetmix.txt"
 }
 
@@ -53,7 +66,7 @@ run_liggghts() {  # ranks
   load=$(cut -d' ' -f1 /proc/loadavg)
   rm -f "$work/cpu_$ranks.txt"
   mpirun --allow-run-as-root --oversubscribe -np "$ranks" liggghts -in bench/peer/mixer.in \
-    -var state "$states/mixer.data" -var meshes "$work/meshes" -var dt "$dt" -var skin "$skin" \
+    -var state "$state" -var meshes "$work/meshes" -var dt "$dt" -var skin "$skin" \
     -var period "$period" -var warmup "$warmup" -var steps "$steps" \
     -var cpumark bench/peer/cpu_mark.sh -var cpufile "$work/cpu_$ranks.txt" \
     -log "$work/liggghts_$ranks.log" -screen "$work/liggghts_$ranks.screen"
