@@ -56,31 +56,75 @@ PY
 }
 t_from=$(checkpoint_value "$out/checkpoint.h5" time)
 steps_from=$(checkpoint_value "$out/checkpoint.h5" step_count)
+header="date,commit,cpu,threads,t_from_s,t_to_s,steps,wall_s,steps_per_s,particles_at_end,status"
+[[ -f $keep/segments.csv ]] || echo "$header" >"$keep/segments.csv"
+# A segment whose machine was shut down before it ended left only its last snapshot's line.
+if [[ -f $keep/segment_open.csv ]]; then
+  sed 's/,open$/,cut_off/' "$keep/segment_open.csv" >>"$keep/segments.csv"
+  rm "$keep/segment_open.csv"
+fi
+cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2 | xargs | tr -d ,)
+
+# Into long_runs/NAME: checkpoint CKPT (xz), the frames thinned, and the segment's line: into
+# segments.csv when the segment ended, into segment_open.csv for a snapshot of a running one.
+keep_state() {  # CKPT FRAMES STATUS [STAGE: a snapshot's own scratch folder]
+  local ckpt=$1 frames=$2 status=$3 stage=${4:-$keep} wall=$(($(date +%s) - start))
+  local t_to steps_to particles line
+  # Staged then renamed: a snapshot killed mid-copy by the segment's end leaves no half file.
+  xz -6 -c "$ckpt" >"$stage/checkpoint.h5.xz.part" && mv "$stage/checkpoint.h5.xz.part" "$keep/checkpoint.h5.xz"
+  # A running segment's frames file is open for writing: its copy may fail, then the last kept.
+  if /usr/bin/python3 "$root/scripts/thin_frames.py" "$frames" "$stage/particles.thin.h5" \
+    --every "${FRAMES_EVERY:-7}"; then
+    mv "$stage/particles.thin.h5" "$keep/particles.h5"
+  elif [[ $status != open ]]; then
+    return 1
+  fi
+  t_to=$(checkpoint_value "$ckpt" time)
+  steps_to=$(checkpoint_value "$ckpt" step_count)
+  particles=$(checkpoint_value "$ckpt" particles)
+  line="$(date -u +%F),$COMMIT,$cpu,$THREADS,$t_from,$t_to,$((steps_to - steps_from)),$wall"
+  line+=",$(((steps_to - steps_from) / (wall > 0 ? wall : 1))),$particles,$status"
+  if [[ $status == open ]]; then
+    echo "$line" >"$keep/segment_open.csv.part" && mv "$keep/segment_open.csv.part" "$keep/segment_open.csv"
+  else
+    echo "$line" >>"$keep/segments.csv"
+    rm -f "$keep/segment_open.csv"
+  fi
+}
+
+# Every SNAPSHOT_MINUTES (30) the newest checkpoint (wetmix writes it through a rename, so a copy
+# is whole) goes into long_runs/NAME too: commit it, and a shut-down machine costs at most that.
+snapshots() {
+  local snap=$work/snapshot
+  mkdir -p "$snap"
+  while sleep "$((60 * ${SNAPSHOT_MINUTES:-30}))"; do
+    [[ -f $out/checkpoint.h5 ]] || continue
+    cp "$out/checkpoint.h5" "$snap/checkpoint.h5"
+    cp "$out/particles.h5.tmp" "$snap/particles.h5" 2>/dev/null || continue
+    keep_state "$snap/checkpoint.h5" "$snap/particles.h5" open "$snap" || true
+    echo "long_run: snapshot at t = $(checkpoint_value "$snap/checkpoint.h5" time) s" >&2
+  done
+}
+
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}  # other work on the cores costs it less
 start=$(date +%s)
+snapshots &
+snapshots_pid=$!
 set +e
 timeout -s TERM -k 600 "${hours}h" "$src/build/wetmix" run "$src/$CASE" --output "$out" \
   --threads "$THREADS" "${sets[@]}" "${resume[@]}" 2>>"$work/run.log"
 rc=$?
 set -e
-wall=$(($(date +%s) - start))
-echo "long_run: wetmix ended with $rc after $wall s" >&2
+kill "$snapshots_pid" 2>/dev/null || true
+wait "$snapshots_pid" 2>/dev/null || true
+echo "long_run: wetmix ended with $rc after $(($(date +%s) - start)) s" >&2
 
-# Back into git: the checkpoint, thinned frames, summary, and the segment's line.
 frames=$out/particles.h5
 [[ -f $frames ]] || frames=$out/particles.h5.tmp
-xz -6 -c "$out/checkpoint.h5" >"$keep/checkpoint.h5.xz.part" && mv "$keep/checkpoint.h5.xz.part" "$keep/checkpoint.h5.xz"
-/usr/bin/python3 "$root/scripts/thin_frames.py" "$frames" "$keep/particles.h5" --every "${FRAMES_EVERY:-7}"
-[[ -f $out/summary.json ]] && cp "$out/summary.json" "$keep/summary.json"
-t_to=$(checkpoint_value "$out/checkpoint.h5" time)
-steps_to=$(checkpoint_value "$out/checkpoint.h5" step_count)
-particles=$(checkpoint_value "$out/checkpoint.h5" particles)
 case $rc in  # timeout's 124 after its SIGTERM; wetmix's 128 + 15 if another sent it
   0) status=finished ;;
   124 | 143) status=interrupted ;;
   *) status="failed($rc)" ;;  # the instability guard's checkpoint: see run.log
 esac
-[[ -f $keep/segments.csv ]] ||
-  echo "date,commit,cpu,threads,t_from_s,t_to_s,steps,wall_s,steps_per_s,particles_at_end,status" >"$keep/segments.csv"
-cpu=$(grep -m1 "model name" /proc/cpuinfo | cut -d: -f2 | xargs | tr -d ,)
-echo "$(date -u +%F),$COMMIT,$cpu,$THREADS,$t_from,$t_to,$((steps_to - steps_from)),$wall,$(((steps_to - steps_from) / (wall > 0 ? wall : 1))),$particles,$status" >>"$keep/segments.csv"
+keep_state "$out/checkpoint.h5" "$frames" "$status"
+[[ -f $out/summary.json ]] && cp "$out/summary.json" "$keep/summary.json"
