@@ -7,7 +7,10 @@
 # Usage: scripts/bench_pair.sh [N=5] [BIN_A] [BIN_B] ["ARGS_A"] ["ARGS_B"]
 #   e.g. scripts/bench_pair.sh 5 build/bench/wetmix_bench_case build/bench/wetmix_bench_case \
 #          "--scalar-contacts" ""          (the batch against the one-contact path)
-# STEPS (600) and WARMUP (100) from the environment; the state is scripts/bench_peer.sh's.
+# STEPS (600) and WARMUP (100) from the environment; the state is scripts/bench_peer.sh's, or
+# STATE=file (e.g. scripts/bench_state_from_checkpoint.py's from a cases/mixer run) on the case's
+# own timeline. PHYSICS=shipped times the case's own contact model (type A rolling friction)
+# instead of the peer's CDT.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 n=${1:-5}
@@ -15,15 +18,17 @@ a=${2:-build/bench/wetmix_bench_case}
 b=${3:-$a}
 args_a=${4:-}
 args_b=${5:-}
-state=${WETMIX_BUILD:-build}/bench_states/mixer.data
+state=${STATE:-${WETMIX_BUILD:-build}/bench_states/mixer.data}
 [ -f "$state" ] || { echo "scripts/bench_pair.sh: $state missing (run scripts/bench_peer.sh once)" >&2; exit 2; }
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
-common=(cases/mixer/case.toml --label mixer_cdt --state "$state" --until 0.35
-  --set fill.sand.start=0.06 --set bodies.shaft.motion.0.start=0.2
-  --time-set model.rolling_friction.model=cdt
+timeline=(--until 0.35 --set fill.sand.start=0.06 --set bodies.shaft.motion.0.start=0.2)
+[[ -n ${STATE:-} ]] && timeline=(--until "$(sed -n '1s/.* time \([^ ]*\) .*/\1/p' "$state")")
+physics=(--time-set model.rolling_friction.model=cdt
   --time-set interactions.sand-sand.restitution=0.051
-  --time-set interactions.sand-wall.restitution=0.051
-  --steps "${STEPS:-600}" --warmup "${WARMUP:-100}" --threads 1)
+  --time-set interactions.sand-wall.restitution=0.051)
+[[ ${PHYSICS:-peer} == shipped ]] && physics=()
+common=(cases/mixer/case.toml --label mixer --state "$state" "${timeline[@]}"
+  ${physics[@]+"${physics[@]}"} --steps "${STEPS:-600}" --warmup "${WARMUP:-100}" --threads 1)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cpu() { sed -n 's/.* cpu_s=\([^ ]*\).*/\1/p' "$1" | tail -1; }

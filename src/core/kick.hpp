@@ -4,6 +4,8 @@
 // holding the arrays and constants in registers.
 #pragma once
 
+#include <algorithm>
+
 #include "core/simulation.hpp"
 
 namespace wetmix::core {
@@ -26,12 +28,15 @@ inline void Simulation::kick(std::size_t i, double h) {
   const bool stop = (along < 0.0) & (dn2 > -along);
   const double f = stop ? -(along / dn2) : 1.0;  // stop implies dn2 > 0
   w += f * d;
-  // Type A: the summed magnitude acts against the current spin (physics.md §2 guard).
+  // Type A: the summed magnitude m acts against the current spin and may stop it,
+  // never reverse it (physics.md §2 guard): ω (1 − m/|ω|), or 0 when |ω| ≤ m.
+  // As max(0, 1 − m/|ω|): m/|ω| ≥ 1 exactly when |ω| ≤ m (a rounded quotient is
+  // monotonic; ω = 0 gives −inf), and the max needs no branch: whether a grain's
+  // spin stops is data, and the branch it replaced mispredicted (docs/
+  // performance.md, round 13). 0 · ω is the zero vector up to its zeros' signs.
   const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
-  if (m > 0.0) {
-    const double wn = w.norm();
-    w = wn <= m ? Vec3::Zero() : Vec3(w * (1.0 - m / wn));
-  }
+  if (m > 0.0)  // never taken with CDT or without rolling friction: predicted
+    w *= std::max(0.0, 1.0 - m / w.norm());
   s.omega[i] = w;
 }
 
