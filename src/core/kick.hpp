@@ -33,10 +33,13 @@ inline void Simulation::kick(std::size_t i, double h) {
   // As max(0, 1 − m/|ω|): m/|ω| ≥ 1 exactly when |ω| ≤ m (a rounded quotient is
   // monotonic; ω = 0 gives −inf), and the max needs no branch: whether a grain's
   // spin stops is data, and the branch it replaced mispredicted (docs/
-  // performance.md, round 13). 0 · ω is the zero vector up to its zeros' signs.
+  // performance.md, round 13). 0 · ω has −0 where ω < 0; adding +0 makes it +0
+  // (IEEE 754 §6.3: x + (+0) = x, −0 + +0 = +0), the old branch's bits exactly.
   const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
-  if (m > 0.0)  // never taken with CDT or without rolling friction: predicted
+  if (m > 0.0) {  // never taken with CDT or without rolling friction: predicted
     w *= std::max(0.0, 1.0 - m / w.norm());
+    w.array() += 0.0;
+  }
   s.omega[i] = w;
 }
 
