@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Compares two wetmix checkpoints (docs/outputs.md) bit for bit: every dataset's shape, type and
-bytes and every attribute but wetmix_version, the run state but its wall_seconds. Prints what differs; exit 0 if nothing, 1 if
-something, 2 if a file cannot be read. long_runs/ moves a run's COMMIT on only to a binary whose
-checkpoint, from the same start to the same periodic checkpoint, compares equal so."""
+bytes, every attribute but wetmix_version, and the run state but its wall_seconds. Prints what
+differs; exit 0 if nothing, 1 if something, 2 if a file cannot be read. long_runs/ moves a run's
+COMMIT on only to a binary whose checkpoint, from the same start to the same periodic
+checkpoint, compares equal so."""
 import json
 import sys
 
@@ -18,7 +19,7 @@ def contents(f):
 
 
 def run_state(text):
-    """A checkpoint's run state without its wall_seconds, the one value a rerun must not repeat."""
+    """A checkpoint's run state without wall_seconds, the one value no rerun repeats."""
     try:
         state = json.loads(text)
     except (ValueError, TypeError):

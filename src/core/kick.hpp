@@ -33,10 +33,9 @@ inline void Simulation::kick(std::size_t i, double h) {
   // As max(0, 1 − m/|ω|): m/|ω| ≥ 1 exactly when |ω| ≤ m (a rounded quotient is
   // monotonic; ω = 0 gives −inf), and the max needs no branch: whether a grain's
   // spin stops is data, and the branch it replaced mispredicted (docs/
-  // performance.md, round 13). 0 · ω has −0 where ω < 0; adding +0 makes it +0
-  // (IEEE 754 §6.3: x + (+0) = x, −0 + +0 = +0), the old branch's bits exactly
-  // (but where |ω| > m rounds m/|ω| to 1, within an ulp: there the old ω · 0
-  // kept the zeros' signs).
+  // performance.md, round 13). 0 · ω has −0 where ω < 0; adding +0 gives the
+  // old Vec3::Zero()'s +0 (IEEE 754 §6.3: −0 + +0 = +0, x + +0 = x). Only for
+  // |ω| within an ulp above m, where m/|ω| rounds to 1, did the old ω · 0 keep −0.
   const double m = h * s.inv_inertia[i] * s.rolling_resistance[i];
   if (m > 0.0) {  // never taken with CDT or without rolling friction: predicted
     w *= std::max(0.0, 1.0 - m / w.norm());
