@@ -91,16 +91,22 @@ bool touches_wall(const core::Simulation& sim, const Vec3& x, double r) {
   return false;
 }
 
+// How many of fill f's particles are due by time t: all at its start, or one at
+// the start and then `rate` per second.
+std::size_t due_count(const PendingFill& f, double t) {
+  if (t + 1e-12 < f.start) return 0;
+  return f.rate > 0.0 ? std::min(f.diameters.size(),
+                                 static_cast<std::size_t>(std::floor(f.rate * (t - f.start))) + 1)
+                      : f.diameters.size();
+}
+
 }  // namespace
 
 std::size_t FillPlan::insert_due(core::Simulation& sim, double t, const casefile::CaseSpec& spec) {
   std::size_t inserted = 0;
   for (auto& f : fills_) {
-    if (f.done() || t + 1e-12 < f.start) continue;
-    const std::size_t due =
-        f.rate > 0.0 ? std::min(f.diameters.size(),
-                                static_cast<std::size_t>(std::floor(f.rate * (t - f.start))) + 1)
-                     : f.diameters.size();
+    if (f.done()) continue;
+    const std::size_t due = due_count(f, t);
     if (due <= f.placed) continue;
     double d_max = 0.0;
     for (double d : f.diameters) d_max = std::max(d_max, d);
@@ -120,6 +126,11 @@ std::size_t FillPlan::insert_due(core::Simulation& sim, double t, const casefile
                                       f.placed, f.diameters.size()));
   }
   return inserted;
+}
+
+bool FillPlan::due(double t) const {
+  return std::any_of(fills_.begin(), fills_.end(),
+                     [t](const PendingFill& f) { return !f.done() && due_count(f, t) > f.placed; });
 }
 
 bool FillPlan::done() const {

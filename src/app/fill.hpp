@@ -62,6 +62,8 @@ class FillPlan {
   // or walls). Returns how many were inserted.
   std::size_t insert_due(core::Simulation& sim, double t, const casefile::CaseSpec& spec);
   bool done() const;
+  // Whether insert_due(…, t, …) would try to place a particle.
+  bool due(double t) const;
   // Particles still to come, for progress messages.
   std::size_t pending() const;
   // Fill progress for checkpoints: particles placed and next site, per fill.

@@ -54,9 +54,11 @@ struct Progress {
   }
 };
 
-bool frame_due(const casefile::CaseSpec& spec, const core::Simulation& sim, const RunState& st) {
-  if (spec.output.every_steps) return sim.step_count() >= st.next_output_step;
-  return sim.time() + 0.5 * sim.dt() >= st.next_output;
+// Whether a frame is due after the step that ends at time t as step number `steps`.
+bool frame_due(const casefile::CaseSpec& spec, double t, std::uint64_t steps, double dt,
+               const RunState& st) {
+  if (spec.output.every_steps) return steps >= st.next_output_step;
+  return t + 0.5 * dt >= st.next_output;
 }
 
 void advance_frame_clock(const casefile::CaseSpec& spec, const core::Simulation& sim,
@@ -72,14 +74,17 @@ void advance_frame_clock(const casefile::CaseSpec& spec, const core::Simulation&
 // Periodic checkpoints fall on multiples of output.checkpoint_every, so a resumed run (restored
 // at one of them) keeps the schedule with no state of its own. A killed run (SIGKILL, a lost
 // machine) resumes from the last one; the frame file drops the frames written after it.
-bool checkpoint_due(const casefile::CaseSpec& spec, const core::Simulation& sim,
-                    double& next_checkpoint) {
-  if (!spec.output.checkpoint_every) return false;
+// The first multiple of checkpoint_every after the step that ends at time t (0 without).
+double checkpoint_after(const casefile::CaseSpec& spec, double t, double dt) {
+  if (!spec.output.checkpoint_every) return 0.0;
   const double every = spec.output.checkpoint_every->value;
-  const double t = sim.time() + 0.5 * sim.dt();
-  if (next_checkpoint <= 0.0) next_checkpoint = (std::floor(t / every) + 1.0) * every;
-  if (t < next_checkpoint) return false;
-  next_checkpoint = (std::floor(t / every) + 1.0) * every;
+  return (std::floor((t + 0.5 * dt) / every) + 1.0) * every;
+}
+
+// Whether a periodic checkpoint is due after the step that ends at time t; moves `next` on.
+bool checkpoint_due(const casefile::CaseSpec& spec, double t, double dt, double& next) {
+  if (!spec.output.checkpoint_every || t + 0.5 * dt < next) return false;
+  next = checkpoint_after(spec, t, dt);
   return true;
 }
 
@@ -147,6 +152,29 @@ void write_checkpoint(RunContext& c) {
   c.out.checkpoint(*c.setup.sim, c.st);
 }
 
+// How many steps the simulation can take before the run has something else to do: a fill
+// due, a frame, a checkpoint, the settle test, the end; at most kChunk (the signal and the
+// progress line wait for the chunk). Exact: it adds dt to the time as Simulation::step does.
+// Simulation::run then fuses each step's closing half kick with the next one's opening kick.
+std::uint64_t steps_to_event(const RunContext& c, const core::Simulation& sim,
+                             double next_checkpoint) {
+  constexpr std::uint64_t kChunk = 256;  // ~0.5 s of wall time for the full mixer on 1 core
+  const auto& spec = c.spec;
+  const auto& settle = spec.simulation.settle;
+  const double dt = sim.dt(), end = spec.simulation.duration.value - 0.5 * dt;
+  double t = sim.time();
+  std::uint64_t steps = sim.step_count();
+  for (std::uint64_t k = 1; k < kChunk; ++k) {
+    t += dt;
+    ++steps;
+    const bool due = frame_due(spec, t, steps, dt, c.st) ||
+                     checkpoint_due(spec, t, dt, next_checkpoint) || !(t < end) ||
+                     (settle && t >= settle->after.value) || c.setup.fills->due(t);
+    if (due) return k;
+  }
+  return kChunk;
+}
+
 // Steps to the end of the case, a signal or the settle, with the fills, frames, periodic
 // checkpoints and progress due after each step; "completed" or "settled" (a signal leaves
 // g_signal set). Throws core::InstabilityError.
@@ -156,16 +184,18 @@ std::string step_to_end(RunContext& c, bool quiet) {
   Progress progress;
   progress.quiet = quiet;
   progress.last_steps = sim.step_count();
-  double next_checkpoint = 0.0;
+  // Periodic checkpoints fall on the multiples after the first step's end.
+  double next_checkpoint = checkpoint_after(c.spec, sim.time() + sim.dt(), sim.dt());
   while (sim.time() < duration - 0.5 * sim.dt()) {
     if (!c.setup.fills->done()) c.setup.fills->insert_due(sim, sim.time(), c.spec);
-    sim.step();
-    if (frame_due(c.spec, sim, c.st)) {
+    sim.run(steps_to_event(c, sim, next_checkpoint));
+    if (frame_due(c.spec, sim.time(), sim.step_count(), sim.dt(), c.st)) {
       c.out.frame(sim, c.st.frame);
       c.analyses.on_frame(sim.time(), sim);
       advance_frame_clock(c.spec, sim, c.st);
     }
-    if (checkpoint_due(c.spec, sim, next_checkpoint)) c.out.checkpoint(sim, state_now(c));
+    if (checkpoint_due(c.spec, sim.time(), sim.dt(), next_checkpoint))
+      c.out.checkpoint(sim, state_now(c));
     progress.update(sim, duration);
     if (g_signal) break;
     if (c.setup.fills->done() && settled(c.spec, sim)) return "settled";

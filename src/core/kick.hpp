@@ -1,5 +1,5 @@
 // Simulation::kick, inline: both of a step's half kicks call it once per
-// particle, in kick_and_drift (simulation.cpp) and in the closing pass of
+// particle, in kick_and_drift (step_loop.cpp) and in the closing pass of
 // forces_and_kick (contact_forces.cpp); as a call it kept the loops from
 // holding the arrays and constants in registers.
 #pragma once

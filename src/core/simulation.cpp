@@ -1,18 +1,11 @@
 #include "core/simulation.hpp"
 
-#include <fmt/format.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/kick.hpp"
-
 namespace wetmix::core {
-
-using models::ContactKinematics;
-using models::ContactResult;
-using models::Effects;
 
 Simulation::Simulation(std::vector<Material> materials, PairTable pairs, SimulationConfig config)
     : materials_(std::move(materials)), pairs_(std::move(pairs)), config_(config) {
@@ -71,6 +64,7 @@ void Simulation::resume_at(double time, std::uint64_t steps) {
   partition_.valid = false;
   spheres_valid_ = false;
   forces_ready_ = true;
+  closing_pending_ = false;  // a checkpoint holds a closed step
 }
 
 void Simulation::refresh_spheres() {
@@ -101,27 +95,6 @@ double Simulation::kinetic_energy() const {
     e += 0.5 * store_.mass[i] * store_.velocity[i].squaredNorm() +
          0.5 * store_.inertia[i] * store_.omega[i].squaredNorm();
   return e;
-}
-
-void Simulation::step() {
-  if (!forces_ready_) {
-    check_state();  // the initial state, before a NaN reaches the neighbour grid's cells
-    for (auto& w : walls_) w->update(time_);
-    if (needs_rebuild()) rebuild();
-    forces_and_kick(0.0);
-    forces_ready_ = true;
-  }
-  const double dt = config_.dt;
-  const bool moved = kick_and_drift(0.5 * dt);
-  time_ += dt;
-  ++steps_;
-  for (auto& w : walls_) w->update(time_);
-  if (moved || outside_pending_ || !list_valid_ || reference_.size() != store_.size()) rebuild();
-  forces_and_kick(0.5 * dt);
-}
-
-void Simulation::run(std::uint64_t steps) {
-  for (std::uint64_t s = 0; s < steps; ++s) step();
 }
 
 bool Simulation::needs_rebuild() const {
@@ -177,66 +150,6 @@ void Simulation::remove_outside() {
   store_.reorder(keep);
   move_wall_slots(keep);
   far_walls_.clear();  // per index; the next force pass starts them afresh
-}
-
-bool Simulation::kick_and_drift(double h) {
-  const std::size_t n = store_.size();
-  const double dt = config_.dt;
-  const Vec3 g = config_.gravity;
-  const double half = 0.5 * config_.skin;
-  const double limit = half * half;
-  const bool compare = reference_.size() == n;
-  const bool watch_domain = config_.remove_outside && config_.domain.has_value();
-  auto& s = store_;
-  spheres_.resize(n);  // allocates only when particles were added
-  int moved = 0, outside = 0;
-  // Each particle's two half kicks run on one thread (kick_range): its lines stay
-  // in that core's cache (1 % on two threads, docs/performance.md round 12).
-#pragma omp parallel num_threads(config_.threads) reduction(| : moved, outside)
-  {
-    const auto [lo, hi] = kick_range(omp_get_thread_num(), omp_get_num_threads());
-    for (std::uint32_t i = lo; i < hi; ++i) {
-      kick(i, h);
-      const Vec3 x = s.position[i] + dt * s.velocity[i];
-      s.position[i] = x;
-      spheres_[i] << x, s.radius[i];
-      s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
-      s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
-      s.force[i].setZero();
-      s.torque[i].setZero();
-      s.rolling_torque[i].setZero();
-      s.rolling_resistance[i] = 0.0;
-      if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
-      if (watch_domain) outside |= !config_.domain->contains(x);
-    }
-  }
-  outside_pending_ = outside != 0;
-  spheres_valid_ = true;
-  forces_cleared_ = true;
-  return moved != 0;
-}
-
-void Simulation::check_state() const {
-  const auto& s = store_;
-  const double vmax2 = config_.max_speed * config_.max_speed;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const bool finite =
-        s.position[i].allFinite() && s.velocity[i].allFinite() && s.omega[i].allFinite();
-    if (!finite || s.velocity[i].squaredNorm() > vmax2)
-      throw InstabilityError(
-          fmt::format("particle {} at t = {:.6g} s: {} (likely cause: {})", s.id[i], time_,
-                      finite ? "speed above the limit" : "non-finite state",
-                      steps_ == 0 ? "the initial state given"
-                                  : "time step too large for the stiffness, or particles "
-                                    "filled overlapping"),
-          s.id[i], time_);
-    if (config_.domain && !config_.remove_outside && !config_.domain->contains(s.position[i]))
-      throw InstabilityError(
-          fmt::format("particle {} at t = {:.6g} s left the domain at ({:.4g}, {:.4g}, {:.4g}) "
-                      "(likely cause: it passed through a wall — time step too large or wall open)",
-                      s.id[i], time_, s.position[i].x(), s.position[i].y(), s.position[i].z()),
-          s.id[i], time_);
-  }
 }
 
 }  // namespace wetmix::core

@@ -101,6 +101,8 @@ class Simulation {
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
 
   void step();
+  // `steps` steps; the same result as as many step() calls, bit for bit, but each
+  // step's closing half kick but the last is done in the next one's opening pass.
   void run(std::uint64_t steps);
 
   double time() const { return time_; }
@@ -173,6 +175,7 @@ class Simulation {
   bool list_valid_ = false;
   bool forces_ready_ = false;           // the initial state's forces are evaluated
   bool outside_pending_ = false;        // the drift moved a particle out (remove_outside)
+  bool closing_pending_ = false;        // the last step's closing half kick is still to do
   std::vector<std::uint64_t> removed_;  // per material
 
   // The work of one step split into `threads` parts: part t owns the particle
@@ -231,8 +234,24 @@ class Simulation {
   // Forces at the current positions, then (h > 0) the closing half kick; throws
   // InstabilityError when a particle's state went wrong.
   void forces_and_kick(double h);
-  // Opening half kick and drift; true when a particle moved beyond half the skin.
+  // One step; with close false its closing half kick is left to the next step's
+  // opening pass (closing_pending_).
+  void advance(bool close);
+  // The pending closing half kick with its check (throws InstabilityError), the
+  // opening half kick and the drift; true when a particle moved beyond half the skin.
   bool kick_and_drift(double h);
+  // What one thread's part of kick_and_drift found: a move beyond half the skin,
+  // a grain out of the domain, the first grain the closing check rejected.
+  struct DriftTally {
+    static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+    bool moved = false, outside = false;
+    std::uint32_t rejected = kNone;
+    Vec3 position, velocity, omega;  // the rejected grain's state after the closing kick
+  };
+  std::vector<DriftTally> tallies_;  // per thread
+  template <bool Close>
+  void drift_range(std::uint32_t lo, std::uint32_t hi, double h, DriftTally& tally);
+  void note_rejected(std::uint32_t i, DriftTally& tally) const;
   // The particles [lo, hi) thread `thread` of `threads` kicks: the closing kick's
   // split (split_kicks) when it fits, else equal counts.
   std::array<std::uint32_t, 2> kick_range(int thread, int threads) const;
@@ -291,6 +310,9 @@ class Simulation {
     return {config_.max_speed * config_.max_speed, stops ? &*config_.domain : nullptr};
   }
   void check_state() const;
+  // Why particle i's state x, v, ω stops the run (check_state's test), if it does.
+  std::optional<InstabilityError> state_error(std::size_t i, const Vec3& x, const Vec3& v,
+                                              const Vec3& w) const;
 };
 
 }  // namespace wetmix::core

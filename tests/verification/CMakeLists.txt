@@ -7,3 +7,4 @@ wetmix_test(test_verification_instability_guard SOURCES test_instability_guard.c
 wetmix_test(test_verification_neighbor_list SOURCES test_neighbor_list.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_plane_wall SOURCES test_plane_wall.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_insertion SOURCES test_insertion.cpp LIBS wetmix_core LABELS verification)
+wetmix_test(test_verification_fused_steps SOURCES test_fused_steps.cpp LIBS wetmix_core LABELS verification)

@@ -1,0 +1,151 @@
+// The step loop of Simulation: velocity Verlet (Allen & Tildesley 2017, §3.2.1) —
+// half kick, drift, forces at the new positions, half kick — with the instability
+// guard after each closing kick. Within run() the closing half kick of every step
+// but the last is left for the next step's opening pass, which does it first.
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/kick.hpp"
+#include "core/simulation.hpp"
+
+namespace wetmix::core {
+
+void Simulation::step() {
+  advance(true);
+}
+
+// A step's closing kick and the next one's opening kick use the same forces, so
+// doing both in one pass (kick_and_drift) is each particle's arithmetic of two
+// step() calls in the same order: the result is bit for bit theirs, with one pass
+// over the particles' velocities, spins, forces and torques fewer per step.
+void Simulation::run(std::uint64_t steps) {
+  for (std::uint64_t s = 0; s < steps; ++s) advance(s + 1 == steps);
+}
+
+void Simulation::advance(bool close) {
+  if (!forces_ready_) {
+    check_state();  // the initial state, before a NaN reaches the neighbour grid's cells
+    for (auto& w : walls_) w->update(time_);
+    if (needs_rebuild()) rebuild();
+    forces_and_kick(0.0);
+    forces_ready_ = true;
+  }
+  const double dt = config_.dt;
+  const bool moved = kick_and_drift(0.5 * dt);
+  time_ += dt;
+  ++steps_;
+  for (auto& w : walls_) w->update(time_);
+  if (moved || outside_pending_ || !list_valid_ || reference_.size() != store_.size()) rebuild();
+  forces_and_kick(close ? 0.5 * dt : 0.0);
+  closing_pending_ = !close;
+}
+
+bool Simulation::kick_and_drift(double h) {
+  const bool close = closing_pending_;
+  closing_pending_ = false;
+  spheres_.resize(store_.size());                  // allocates only when particles were added
+  tallies_.assign(config_.threads, DriftTally{});  // allocates at the first step only
+  // Each particle's two half kicks run on one thread (kick_range): its lines stay
+  // in that core's cache (1 % on two threads, docs/performance.md round 12).
+#pragma omp parallel num_threads(config_.threads)
+  {
+    const int t = omp_get_thread_num();
+    const auto [lo, hi] = kick_range(t, omp_get_num_threads());
+    if (close)
+      drift_range<true>(lo, hi, h, tallies_[t]);
+    else
+      drift_range<false>(lo, hi, h, tallies_[t]);
+  }
+  bool moved = false, outside = false;
+  const DriftTally* rejected = nullptr;
+  for (const DriftTally& d : tallies_) {
+    moved |= d.moved, outside |= d.outside;
+    if (d.rejected != DriftTally::kNone && (!rejected || d.rejected < rejected->rejected))
+      rejected = &d;
+  }
+  // The ranges are in index order: the lowest rejected index is the particle the
+  // closing pass's check_state would have named, with the state it saw.
+  if (rejected)
+    throw *state_error(rejected->rejected, rejected->position, rejected->velocity, rejected->omega);
+  outside_pending_ = outside;
+  spheres_valid_ = true;
+  forces_cleared_ = true;
+  return moved;
+}
+
+template <bool Close>
+void Simulation::drift_range(std::uint32_t lo, std::uint32_t hi, double h, DriftTally& tally) {
+  auto& s = store_;
+  const double dt = config_.dt;
+  const Vec3 g = config_.gravity;
+  const double half = 0.5 * config_.skin;
+  const double limit = half * half;
+  const bool compare = reference_.size() == s.size();
+  const bool watch_domain = config_.remove_outside && config_.domain.has_value();
+  const StateFilter filter = state_filter();
+  bool moved = false, outside = false;
+  for (std::uint32_t i = lo; i < hi; ++i) {
+    if constexpr (Close) {  // the last step's closing kick and its check
+      kick(i, h);
+      if (!filter.ok(s.position[i], s.velocity[i], s.omega[i])) note_rejected(i, tally);
+    }
+    kick(i, h);
+    const Vec3 x = s.position[i] + dt * s.velocity[i];
+    s.position[i] = x;
+    spheres_[i] << x, s.radius[i];
+    s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
+    s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
+    s.force[i].setZero();
+    s.torque[i].setZero();
+    s.rolling_torque[i].setZero();
+    s.rolling_resistance[i] = 0.0;
+    if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
+    if (watch_domain) outside |= !config_.domain->contains(x);
+  }
+  tally.moved = moved;
+  tally.outside = outside;
+}
+
+// Out of line: the filter fails only in a run going wrong.
+void Simulation::note_rejected(std::uint32_t i, DriftTally& tally) const {
+  const auto& s = store_;
+  if (tally.rejected != DriftTally::kNone ||
+      !state_error(i, s.position[i], s.velocity[i], s.omega[i]))
+    return;
+  tally.rejected = i;
+  tally.position = s.position[i];
+  tally.velocity = s.velocity[i];
+  tally.omega = s.omega[i];
+}
+
+void Simulation::check_state() const {
+  const auto& s = store_;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (auto e = state_error(i, s.position[i], s.velocity[i], s.omega[i])) throw *e;
+}
+
+std::optional<InstabilityError> Simulation::state_error(std::size_t i, const Vec3& x, const Vec3& v,
+                                                        const Vec3& w) const {
+  const auto& s = store_;
+  const bool finite = x.allFinite() && v.allFinite() && w.allFinite();
+  if (!finite || v.squaredNorm() > config_.max_speed * config_.max_speed)
+    return InstabilityError(
+        fmt::format("particle {} at t = {:.6g} s: {} (likely cause: {})", s.id[i], time_,
+                    finite ? "speed above the limit" : "non-finite state",
+                    steps_ == 0 ? "the initial state given"
+                                : "time step too large for the stiffness, or particles "
+                                  "filled overlapping"),
+        s.id[i], time_);
+  if (config_.domain && !config_.remove_outside && !config_.domain->contains(x))
+    return InstabilityError(
+        fmt::format("particle {} at t = {:.6g} s left the domain at ({:.4g}, {:.4g}, {:.4g}) "
+                    "(likely cause: it passed through a wall — time step too large or wall open)",
+                    s.id[i], time_, x.x(), x.y(), x.z()),
+        s.id[i], time_);
+  return std::nullopt;
+}
+
+}  // namespace wetmix::core
