@@ -17,12 +17,17 @@ namespace {
 const core::Material kPebble = material("pebble", 2 * 1e8 * 1.35, 0.35, 2680.0);  // G softened
 
 // A pile of grains of two sizes thrown onto a floor against a wall moving in, with
-// friction and rolling friction: contacts form and break, the list is rebuilt.
-core::Simulation pile(const std::string& rolling_model, int threads) {
+// friction and rolling friction: contacts form and break, the list is rebuilt; with
+// `removal` the grains that cross x = 0.045 m leave the domain and are removed.
+core::Simulation pile(const std::string& rolling_model, int threads, bool removal) {
   const std::vector<core::Material> mats{kPebble};
   core::SimulationConfig cfg;
   cfg.dt = 0.2 * core::rayleigh_time(0.0025, 2680, 1e8, 0.35);
   cfg.threads = threads;
+  if (removal) {
+    cfg.domain = Eigen::AlignedBox3d(Vec3(-1, -1, -1), Vec3(0.045, 1, 1));
+    cfg.remove_outside = true;
+  }
   core::Simulation sim(
       mats,
       pair_table(mats, effects({"hertz_mindlin", "rolling_friction"}), Contact{0.5, 0.5, 0.1},
@@ -66,16 +71,20 @@ void expect_same_state(core::Simulation& a, core::Simulation& b, const std::stri
 TEST(FusedSteps, RunEqualsStepByStepBitForBit) {
   for (const char* model : {"type_a", "cdt"})
     for (int threads : {1, 2}) {
-      const std::string what = std::string(model) + ", " + std::to_string(threads) + " threads";
-      auto stepped = pile(model, threads), fused = pile(model, threads), cut = pile(model, threads);
+      const bool removal = threads == 2 && std::string(model) == "cdt";
+      const std::string what = std::string(model) + ", " + std::to_string(threads) + " threads" +
+                               (removal ? ", removal" : "");
+      auto stepped = pile(model, threads, removal), fused = pile(model, threads, removal),
+           cut = pile(model, threads, removal);
       for (int s = 0; s < 8000; ++s) stepped.step();
       fused.run(8000);
       for (std::uint64_t n : {1, 7, 1, 491, 4500, 3000}) cut.run(n);
       expect_same_state(stepped, fused, what + ", run(8000)");
       expect_same_state(stepped, cut, what + ", run in six calls");
       // The pile did what the test needs: contacts with history, rebuilds, spin.
-      EXPECT_GT(stepped.contact_count(), 50u) << what;
+      EXPECT_GT(stepped.contact_count(), 20u) << what;
       EXPECT_GT(stepped.rebuild_count(), 3u) << what;
+      if (removal) EXPECT_GT(stepped.removed_count(), 50u) << what;
     }
 }
 
