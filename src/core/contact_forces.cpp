@@ -166,10 +166,12 @@ void Simulation::forces_and_kick(double h) {
     const auto [lo, hi] = kick_range(thread, stride);
     add_spills(lo, hi);
     const StateFilter filter = state_filter();
-    for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {
-      kick(i, h);
-      bad |= !filter.ok(store_.position[i], store_.velocity[i], store_.omega[i]);
-    }
+    with_rolling_terms([&](auto cdt, auto type_a) {
+      for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {
+        kick<decltype(cdt)::value, decltype(type_a)::value>(i, h);
+        bad |= !filter.ok(store_.position[i], store_.velocity[i], store_.omega[i]);
+      }
+    });
   }
   for (auto& l : wall_loads_) l = WallLoad{};
   for (const auto& b : buffers_)

@@ -10,10 +10,25 @@
 
 namespace wetmix::core {
 
+// Cdt / TypeA false when no pair of the table makes that term (batch_cdt_,
+// batch_type_a_): its array then stays +0 from the store's zeros on (only
+// rolling_friction.hpp's CDT writes rolling torques, only type A magnitudes), and
+// the kick need not read it.
+template <bool Cdt, bool TypeA>
 inline void Simulation::kick(std::size_t i, double h) {
   auto& s = store_;
   s.velocity[i] += h * (s.force[i] * s.inv_mass[i] + config_.gravity);
   Vec3 w = s.omega[i] + h * s.inv_inertia[i] * s.torque[i];
+  if constexpr (Cdt)
+    stop_by_cdt(i, h, w);
+  else
+    w.array() += 0.0;  // ω + 1·d with d = +0, as stop_by_cdt leaves it: −0 becomes +0
+  if constexpr (TypeA) stop_by_type_a(i, h, w);
+  s.omega[i] = w;
+}
+
+inline void Simulation::stop_by_cdt(std::size_t i, double h, Vec3& w) const {
+  const auto& s = store_;
   // CDT torques may stop the spin component they oppose, never reverse it: with
   // u = d/|d| and ω·u < 0, a change |d| > −ω·u only removes ω's component along u.
   // Multiplied through by |d| (no square root): ω·d < 0 and |d|² > −ω·d, then
@@ -28,6 +43,10 @@ inline void Simulation::kick(std::size_t i, double h) {
   const bool stop = (along < 0.0) & (dn2 > -along);
   const double f = stop ? -(along / dn2) : 1.0;  // stop implies dn2 > 0
   w += f * d;
+}
+
+inline void Simulation::stop_by_type_a(std::size_t i, double h, Vec3& w) const {
+  const auto& s = store_;
   // Type A: the summed magnitude m acts against the current spin and may stop it,
   // never reverse it (physics.md §2 guard): ω (1 − m/|ω|), or 0 when |ω| ≤ m.
   // As max(0, 1 − m/|ω|): m/|ω| ≥ 1 exactly when |ω| ≤ m (a rounded quotient is
@@ -41,7 +60,6 @@ inline void Simulation::kick(std::size_t i, double h) {
     w *= std::max(0.0, 1.0 - m / w.norm());
     w.array() += 0.0;
   }
-  s.omega[i] = w;
 }
 
 }  // namespace wetmix::core

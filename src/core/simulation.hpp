@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/neighbor_list.hpp"
@@ -208,9 +209,10 @@ class Simulation {
   // every pair is Hertz–Mindlin with at most type A or CDT rolling friction.
   std::vector<PairBatch::Constants> batch_constants_;
   bool batchable_ = false;
-  // Whether any pair's rolling friction is CDT / type A: the batch adds only
-  // the shares that can be non-zero (the others are ±0, which leave every sum's
-  // bits as they are: no sum that starts at +0 becomes −0).
+  // Whether any pair's rolling friction is CDT / type A (EPSD2 counts as type A):
+  // the batch adds only the shares that can be non-zero (the others are ±0, which
+  // leave every sum's bits as they are: no sum that starts at +0 becomes −0), and
+  // the kicks read and clear only those arrays.
   bool batch_cdt_ = false, batch_type_a_ = false;
   std::vector<WallLoad> wall_loads_;
 
@@ -249,7 +251,7 @@ class Simulation {
     Vec3 position, velocity, omega;  // the rejected grain's state after the closing kick
   };
   std::vector<DriftTally> tallies_;  // per thread
-  template <bool Close>
+  template <bool Close, bool Cdt, bool TypeA>
   void drift_range(std::uint32_t lo, std::uint32_t hi, double h, DriftTally& tally);
   void note_rejected(std::uint32_t i, DriftTally& tally) const;
   // The particles [lo, hi) thread `thread` of `threads` kicks: the closing kick's
@@ -290,7 +292,21 @@ class Simulation {
   bool wall_contact(std::size_t i, const WallHit& hit, int wall, models::Effects::States& state,
                     WallLoad* loads);
   void wall_forces(std::size_t i, WallLoad* loads);
+  // The half kick of particle i (kick.hpp), reading the rolling terms the table makes.
+  template <bool Cdt = true, bool TypeA = true>
   void kick(std::size_t i, double h);
+  void stop_by_cdt(std::size_t i, double h, Vec3& w) const;     // CDT's guard on ω
+  void stop_by_type_a(std::size_t i, double h, Vec3& w) const;  // type A's torque and guard
+  // Calls f(cdt, type_a) with std::bool_constants for batch_cdt_ and batch_type_a_.
+  template <typename F>
+  void with_rolling_terms(F&& f) const {
+    using Yes = std::true_type;
+    using No = std::false_type;
+    if (batch_cdt_)
+      batch_type_a_ ? f(Yes{}, Yes{}) : f(Yes{}, No{});
+    else
+      batch_type_a_ ? f(No{}, Yes{}) : f(No{}, No{});
+  }
   // The step's fast test before check_state (which names the particle): it fails for every
   // state check_state rejects — a NaN or an infinity fails the `<` tests, as does a norm
   // beyond 1e154 that no run reaches — with the limits read once per loop, inline and without

@@ -54,10 +54,12 @@ bool Simulation::kick_and_drift(double h) {
   {
     const int t = omp_get_thread_num();
     const auto [lo, hi] = kick_range(t, omp_get_num_threads());
-    if (close)
-      drift_range<true>(lo, hi, h, tallies_[t]);
-    else
-      drift_range<false>(lo, hi, h, tallies_[t]);
+    with_rolling_terms([&](auto cdt, auto type_a) {
+      if (close)
+        drift_range<true, decltype(cdt)::value, decltype(type_a)::value>(lo, hi, h, tallies_[t]);
+      else
+        drift_range<false, decltype(cdt)::value, decltype(type_a)::value>(lo, hi, h, tallies_[t]);
+    });
   }
   bool moved = false, outside = false;
   const DriftTally* rejected = nullptr;
@@ -76,7 +78,7 @@ bool Simulation::kick_and_drift(double h) {
   return moved;
 }
 
-template <bool Close>
+template <bool Close, bool Cdt, bool TypeA>
 void Simulation::drift_range(std::uint32_t lo, std::uint32_t hi, double h, DriftTally& tally) {
   auto& s = store_;
   const double dt = config_.dt;
@@ -89,10 +91,10 @@ void Simulation::drift_range(std::uint32_t lo, std::uint32_t hi, double h, Drift
   bool moved = false, outside = false;
   for (std::uint32_t i = lo; i < hi; ++i) {
     if constexpr (Close) {  // the last step's closing kick and its check
-      kick(i, h);
+      kick<Cdt, TypeA>(i, h);
       if (!filter.ok(s.position[i], s.velocity[i], s.omega[i])) note_rejected(i, tally);
     }
-    kick(i, h);
+    kick<Cdt, TypeA>(i, h);
     const Vec3 x = s.position[i] + dt * s.velocity[i];
     s.position[i] = x;
     spheres_[i] << x, s.radius[i];
@@ -100,8 +102,8 @@ void Simulation::drift_range(std::uint32_t lo, std::uint32_t hi, double h, Drift
     s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
     s.force[i].setZero();
     s.torque[i].setZero();
-    s.rolling_torque[i].setZero();
-    s.rolling_resistance[i] = 0.0;
+    if constexpr (Cdt) s.rolling_torque[i].setZero();  // else +0 already (kick.hpp)
+    if constexpr (TypeA) s.rolling_resistance[i] = 0.0;
     if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
     if (watch_domain) outside |= !config_.domain->contains(x);
   }

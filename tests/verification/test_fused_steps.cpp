@@ -84,7 +84,19 @@ TEST(FusedSteps, RunEqualsStepByStepBitForBit) {
       // The pile did what the test needs: contacts with history, rebuilds, spin.
       EXPECT_GT(stepped.contact_count(), 20u) << what;
       EXPECT_GT(stepped.rebuild_count(), 3u) << what;
-      if (removal) EXPECT_GT(stepped.removed_count(), 50u) << what;
+      if (removal) {
+        EXPECT_GT(stepped.removed_count(), 50u) << what;
+      }
+      // The kick reads only the rolling terms the table makes (kick.hpp): the other
+      // array must have stayed +0, bit for bit.
+      const auto& p = stepped.particles();
+      if (std::string(model) == "type_a") {
+        EXPECT_TRUE(same_bits(p.rolling_torque, std::vector<Vec3>(p.size(), Vec3::Zero())));
+      } else {
+        const std::vector<double> zeros(p.size(), 0.0);
+        EXPECT_EQ(std::memcmp(p.rolling_resistance.data(), zeros.data(), p.size() * sizeof(double)),
+                  0);
+      }
     }
 }
 
