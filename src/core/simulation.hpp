@@ -293,7 +293,7 @@ class Simulation {
                     WallLoad* loads);
   void wall_forces(std::size_t i, WallLoad* loads);
   // The half kick of particle i (kick.hpp), reading the rolling terms the table makes.
-  template <bool Cdt = true, bool TypeA = true>
+  template <bool Cdt, bool TypeA>
   void kick(std::size_t i, double h);
   void stop_by_cdt(std::size_t i, double h, Vec3& w) const;     // CDT's guard on ω
   void stop_by_type_a(std::size_t i, double h, Vec3& w) const;  // type A's torque and guard
