@@ -3,7 +3,10 @@
 # scripts/bench_peer.sh (CDT physics, one thread) run as two processes started at the same
 # moment, N times; prints both CPU times and their ratio B/A per pair, and the median ratio.
 # Paired runs see the same machine, so their ratio spreads by a few per cent where sequential
-# runs of one binary spread by up to 2x.
+# runs of one binary spread by up to 2x. The two vCPUs need not be equal (on the build machine
+# one ran every binary 7 % slower, docs/performance.md session 19): each process is pinned to
+# one (taskset), A on vCPU 0 and B on 1 in odd pairs, swapped in even ones, and the geometric
+# mean of B/A over the pairs cancels the vCPUs' difference when N is even.
 # Usage: scripts/bench_pair.sh [N=5] [BIN_A] [BIN_B] ["ARGS_A"] ["ARGS_B"]
 #   e.g. scripts/bench_pair.sh 5 build/bench/wetmix_bench_case build/bench/wetmix_bench_case \
 #          "--scalar-contacts" ""          (the batch against the one-contact path)
@@ -32,16 +35,24 @@ common=(cases/mixer/case.toml --label mixer --state "$state" "${timeline[@]}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cpu() { sed -n 's/.* cpu_s=\([^ ]*\).*/\1/p' "$1" | tail -1; }
+pin() {  # vCPU [command...]: the command pinned to that vCPU where taskset and two vCPUs exist
+  local c=$1
+  shift
+  if command -v taskset >/dev/null && [[ $(nproc) -ge 2 ]]; then taskset -c "$c" "$@"; else "$@"; fi
+}
 for i in $(seq "$n"); do
+  cpu_a=$(((i + 1) % 2)) cpu_b=$((i % 2))
   # shellcheck disable=SC2086
-  "$a" "${common[@]}" $args_a > "$tmp/a.txt" 2>&1 &
+  pin "$cpu_a" "$a" "${common[@]}" $args_a > "$tmp/a.txt" 2>&1 &
   # shellcheck disable=SC2086
-  "$b" "${common[@]}" $args_b > "$tmp/b.txt" 2>&1
+  pin "$cpu_b" "$b" "${common[@]}" $args_b > "$tmp/b.txt" 2>&1
   wait
   ca=$(cpu "$tmp/a.txt") cb=$(cpu "$tmp/b.txt")
-  awk -v a="$ca" -v b="$cb" -v i="$i" 'BEGIN { printf "pair %d: A %.3f s  B %.3f s  B/A %.3f\n", i, a, b, b / a }' |
+  awk -v a="$ca" -v b="$cb" -v i="$i" -v pa="$cpu_a" -v pb="$cpu_b" \
+    'BEGIN { printf "pair %d: A %.3f s (vCPU %d)  B %.3f s (vCPU %d)  B/A %.3f\n", i, a, pa, b, pb, b / a }' |
     tee -a "$tmp/ratios.txt"
 done
 awk '{ print $NF }' "$tmp/ratios.txt" | sort -n |
-  awk '{ r[NR] = $1 } END { m = NR % 2 ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2;
-    printf "median B/A CPU time over %d pairs: %.3f\n", NR, m }'
+  awk '{ r[NR] = $1; g += log($1) } END { m = NR % 2 ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2;
+    printf "median B/A CPU time over %d pairs: %.3f; geometric mean %.3f%s\n", NR, m, exp(g / NR),
+      NR % 2 ? " (odd N: the vCPUs weigh unequally)" : " (vCPUs swapped evenly)" }'
