@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -181,18 +182,22 @@ void MeshScene::triangles_near(const Eigen::Vector3d& c, double search_radius,
 
 void MeshScene::query_among(const Eigen::Vector3d& c, double search_radius,
                             const uint32_t* triangles, std::size_t count,
-                            std::vector<SurfaceContact>& out) const {
+                            std::vector<SurfaceContact>& out, double* nearest) const {
   thread_local RuleScratch scratch;
   scratch.candidates.clear();
   out.clear();
+  double closest = std::numeric_limits<double>::infinity();
+  if (nearest) *nearest = closest;
   if (!(search_radius >= 0.0)) return;
   const Impl& s = *impl_;
   for (std::size_t k = 0; k < count; ++k) {
     Candidate cand = make_candidate(s.mesh, triangles[k], c);
+    closest = std::min(closest, cand.contact.distance);
     if (cand.contact.distance > search_radius) continue;
     cand.parent = static_cast<uint32_t>(scratch.candidates.size());
     scratch.candidates.push_back(cand);
   }
+  if (nearest) *nearest = closest;
   if (scratch.candidates.empty()) return;
   const SurfaceRule rule{s.mesh, s.edge_is_smooth, s.cos_flat, s.tolerance};
   reduce_to_surface_contacts(rule, scratch, out);

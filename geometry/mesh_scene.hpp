@@ -49,8 +49,10 @@ class MeshScene {
   // query() restricted to the `count` triangles at `triangles`: the same
   // contacts as query(c, search_radius) whenever they include every triangle
   // within search_radius of c (a list from triangles_near), without Embree.
+  // `nearest`, when given, receives the distance from c to the nearest of them
+  // (+inf for none): a bound a caller may reuse while c moves less than it.
   void query_among(const Eigen::Vector3d& c, double search_radius, const uint32_t* triangles,
-                   std::size_t count, std::vector<SurfaceContact>& out) const;
+                   std::size_t count, std::vector<SurfaceContact>& out, double* nearest) const;
 
   // Whether p lies inside (or on) the volume the mesh encloses, whatever the
   // orientation of its normals. Throws MeshError unless has_volume().

@@ -117,6 +117,7 @@ void MeshWall::gather(TriangleCache& cache, const Vec3& centre_body, double sear
   std::copy_n(near.begin(), cache.count, cache.triangles.begin());
   cache.epoch = epoch_;
   cache.nearest = nearest_cached(cache);
+  cache.bound_centre = centre_body;
 }
 
 double MeshWall::nearest_cached(const TriangleCache& cache) const {
@@ -160,16 +161,20 @@ int MeshWall::find_for(std::size_t particle, const Vec3& centre, double radius, 
       (cache.far && cache.epoch != epoch_))
     gather(cache, c, search);
   if (cache.count == 0 && !cache.overflow) return 0;  // nothing within reach: most particles
-  // Every cached triangle is at least nearest − |c − c0| from c: none within
-  // `search` while |c − c0| < nearest − search (the slack covers the round-off of
-  // the exact test), so grains near a wall but not touching it skip that test.
+  // Every cached triangle is at least nearest − |c − b| from c (b the bound's
+  // centre, triangle inequality): none within `search` while |c − b| < nearest −
+  // search (the slack covers the round-off of the exact test), so grains near a
+  // wall but not touching it skip that test.
   const double clear = cache.nearest - search - cache_slack_;
-  if (!cache.overflow && clear > 0.0 && (c - cache.centre).squaredNorm() < clear * clear) return 0;
+  if (!cache.overflow && clear > 0.0 && (c - cache.bound_centre).squaredNorm() < clear * clear)
+    return 0;
   thread_local std::vector<geometry::SurfaceContact> contacts;
-  if (cache.overflow)
+  if (cache.overflow) {
     scene_.query(c, search, contacts);
-  else
-    scene_.query_among(c, search, cache.triangles.data(), cache.count, contacts);
+  } else {
+    scene_.query_among(c, search, cache.triangles.data(), cache.count, contacts, &cache.nearest);
+    cache.bound_centre = c;  // the bound from here: the distances just computed
+  }
   return to_hits(contacts, out, max);
 }
 

@@ -73,7 +73,11 @@ class MeshWall final : public Wall {
     bool overflow = false;  // more than kCachedTriangles: ask Embree every time
     bool far = false;       // nothing within kReachSkins skins: far_from() may say so
     std::uint32_t epoch = 0;
-    double nearest = 0.0;  // distance from centre to the nearest cached triangle
+    // No cached triangle is nearer to bound_centre than `nearest`: set at the
+    // gathering (bound_centre = centre) and again at every exact query, so that
+    // grains beside a wall but not touching it skip the query while they stay so.
+    double nearest = 0.0;
+    Vec3 bound_centre = Vec3::Zero();
     std::array<std::uint32_t, kCachedTriangles> triangles{};
   };
   std::vector<TriangleCache> cache_;

@@ -3,6 +3,8 @@
 // fresh Embree query gives, bit for bit (MeshWall's per-particle cache).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "geometry/closest_point.hpp"
@@ -42,7 +44,7 @@ void check_cache(const wg::MeshScene& scene, const Eigen::AlignedBox3d& region, 
     Vector3d step(signed_unit(rng), signed_unit(rng), signed_unit(rng));
     const Vector3d c = c0 + skin * u(rng) * step.normalized();
     scene.query(c, search, fresh);
-    scene.query_among(c, search, near.data(), near.size(), cached);
+    scene.query_among(c, search, near.data(), near.size(), cached, nullptr);
     expect_same(fresh, cached);
     touching += !fresh.empty();
   }
@@ -90,4 +92,41 @@ TEST(TriangleCache, BoxEdgesAndCornersAsFreshQueries) {
   check_cache(scene,
               Eigen::AlignedBox3d(Vector3d(-0.01, -0.01, -0.01), Vector3d(0.07, 0.04, 0.016)),
               0.006, 0.0015, 4000);
+}
+
+// query_among's `nearest`: the distance to the nearest listed triangle, by brute
+// force over closest_point_on_triangle (MeshWall reuses it as a bound, so it must
+// never exceed the true distance beyond round-off).
+TEST(TriangleCache, QueryAmongReportsTheNearestListedTriangle) {
+  const wg::MeshScene scene(wg::make_box(Vector3d(0, 0, 0), Vector3d(0.06, 0.03, 0.006)));
+  const auto& m = scene.mesh();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.01, 0.07);
+  std::vector<uint32_t> near;
+  std::vector<wg::SurfaceContact> contacts;
+  int touching = 0, separated = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vector3d c(u(rng), 0.5 * u(rng), 0.25 * u(rng));
+    scene.triangles_near(c, 0.02, near);
+    double nearest = -1.0;
+    scene.query_among(c, 0.004, near.data(), near.size(), contacts, &nearest);
+    double brute = std::numeric_limits<double>::infinity();
+    for (uint32_t t : near) {
+      const auto& tri = m.triangles[t];
+      const auto tp = wg::closest_point_on_triangle(c, m.vertices[tri[0]], m.vertices[tri[1]],
+                                                    m.vertices[tri[2]]);
+      brute = std::min(brute, (c - tp.point).norm());
+    }
+    if (near.empty()) {
+      EXPECT_EQ(nearest, std::numeric_limits<double>::infinity());
+      continue;
+    }
+    EXPECT_NEAR(nearest, brute, 1e-15);
+    for (const auto& k : contacts) EXPECT_GE(k.distance, nearest);
+    EXPECT_EQ(!contacts.empty(), nearest <= 0.004);
+    touching += !contacts.empty();
+    separated += contacts.empty();
+  }
+  EXPECT_GT(touching, 100);  // both kinds of centre occur
+  EXPECT_GT(separated, 100);
 }

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "mesh_wall_fixture.hpp"
 
@@ -78,4 +80,35 @@ TEST(MeshWallUnit, KeepsTheDeepestWhenSlotsRunOut) {
   ASSERT_EQ(box.find(centre, 0.005, 0.0, hit, 2), 2);
   EXPECT_NEAR(std::min(hit[0].distance, hit[1].distance), 0.001, 1e-12);
   EXPECT_NEAR(std::max(hit[0].distance, hit[1].distance), 0.002, 1e-12);
+}
+
+// find_for (the per-particle triangle cache and its distance bound) answers as
+// find() does at every position of a grain walking beside a wall, in and out of
+// contact: a bound kept from one place and applied at another would skip a contact.
+TEST(MeshWallUnit, CachedAnswersEqualFreshOnesAlongAWalk) {
+  core::MeshWall wall("plate", 0, geometry::MeshScene(square_plate(0.5, 4)));
+  wall.reset_particles(1, 0.0015);  // skin 1.5 mm: the cache is used
+  const double radius = 0.005;
+  core::WallHit cached[4], fresh[4];
+  auto same_at = [&](const Vec3& c) {
+    const int n = wall.find_for(0, c, radius, 0.0, cached, 4);
+    ASSERT_EQ(n, wall.find(c, radius, 0.0, fresh, 4)) << "at z = " << c.z();
+    for (int h = 0; h < n; ++h) EXPECT_EQ(cached[h].distance, fresh[h].distance);
+  };
+  // Gathered 0.1 mm out of contact, an exact query 0.6 mm out (the bound moves
+  // there), then 0.2 mm into contact, 0.3 mm from where the cache was gathered.
+  for (double z : {0.0051, 0.0056, 0.0048}) same_at(Vec3(0.1, 0.05, z));
+  // And a random walk across the contact distance, regathering as it goes.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> step(-0.0003, 0.0003);
+  Vec3 c(0.1, 0.05, 0.0052);
+  int touching = 0;
+  for (int i = 0; i < 4000; ++i) {
+    c += Vec3(step(rng), step(rng), step(rng));
+    c.z() = std::clamp(c.z(), 0.0042, 0.0062);
+    same_at(c);
+    touching += wall.find(c, radius, 0.0, fresh, 4) > 0;
+  }
+  EXPECT_GT(touching, 400);  // the walk does cross the contact distance
+  EXPECT_LT(touching, 3600);
 }
