@@ -163,7 +163,9 @@ void Simulation::forces_and_kick(double h) {
     // (split_kicks; equal counts if the runtime gave fewer threads than parts):
     // the spilled shares, then the closing half kick. Each particle is written
     // by one thread only; the parts are all complete.
-    const auto [lo, hi] = kick_range(thread, stride);
+    // Not a structured binding: clang before 16 cannot capture one in a lambda.
+    const std::array<std::uint32_t, 2> range = kick_range(thread, stride);
+    const std::uint32_t lo = range[0], hi = range[1];
     add_spills(lo, hi);
     const StateFilter filter = state_filter();
     with_rolling_terms([&](auto cdt, auto type_a) {

@@ -53,7 +53,10 @@ bool Simulation::kick_and_drift(double h) {
 #pragma omp parallel num_threads(config_.threads)
   {
     const int t = omp_get_thread_num();
-    const auto [lo, hi] = kick_range(t, omp_get_num_threads());
+    // Not a structured binding: clang before 16 cannot capture one in a lambda
+    // (the ThreadSanitizer build, docs/performance.md).
+    const std::array<std::uint32_t, 2> range = kick_range(t, omp_get_num_threads());
+    const std::uint32_t lo = range[0], hi = range[1];
     with_rolling_terms([&](auto cdt, auto type_a) {
       if (close)
         drift_range<true, decltype(cdt)::value, decltype(type_a)::value>(lo, hi, h, tallies_[t]);
