@@ -56,6 +56,8 @@ BenchState capture_state(const core::Simulation& sim, const Eigen::AlignedBox3d&
 
 void write_state(const BenchState& s, const std::filesystem::path& path) {
   const auto tmp = std::filesystem::path(path.string() + ".tmp");
+  // A fresh build has no bench_states/ yet: make it rather than lose the run's state.
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   {
     std::ofstream out(tmp);
     char line[512];

@@ -53,8 +53,10 @@ TEST(BenchState, WrittenAndReadBackIsTheCapturedState) {
   TempDir dir;
   auto sim = settled_scene();
   const bench::BenchState captured = bench::capture_state(*sim, kBox);
-  bench::write_state(captured, dir.path() / "state.data");
-  expect_same_state(captured, bench::read_state(dir.path() / "state.data"), 0.0);
+  // Into a folder not made yet, as build/bench_states/ on a fresh build.
+  const auto file = dir.path() / "bench_states" / "state.data";
+  bench::write_state(captured, file);
+  expect_same_state(captured, bench::read_state(file), 0.0);
 }
 
 TEST(BenchState, FromACheckpointIsTheStateCapturedThen) {
