@@ -191,6 +191,18 @@ void MeshScene::query_among(const Eigen::Vector3d& c, double search_radius,
   if (!(search_radius >= 0.0)) return;
   const Impl& s = *impl_;
   for (std::size_t k = 0; k < count; ++k) {
+    // No point of a triangle is nearer than its plane, |n·(c − v₀)| ≤ |c − p|: a
+    // third of the cached triangles lie beyond `search` by their plane alone. Past
+    // search + tolerance the exact distance cannot round to within `search` (the
+    // candidates stay those of the exact test), and the plane distance still bounds
+    // `nearest` from below, all find_for's bound needs.
+    const Triangle& tri = s.mesh.triangles[triangles[k]];
+    const double height =
+        std::abs(s.mesh.face_normals[triangles[k]].dot(c - s.mesh.vertices[tri[0]]));
+    if (height > search_radius + s.tolerance) {
+      closest = std::min(closest, height);
+      continue;
+    }
     Candidate cand = make_candidate(s.mesh, triangles[k], c);
     closest = std::min(closest, cand.contact.distance);
     if (cand.contact.distance > search_radius) continue;

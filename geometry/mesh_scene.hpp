@@ -49,8 +49,11 @@ class MeshScene {
   // query() restricted to the `count` triangles at `triangles`: the same
   // contacts as query(c, search_radius) whenever they include every triangle
   // within search_radius of c (a list from triangles_near), without Embree.
-  // `nearest`, when given, receives the distance from c to the nearest of them
-  // (+inf for none): a bound a caller may reuse while c moves less than it.
+  // `nearest`, when given, receives a lower bound on the distance from c to each
+  // of them (+inf for none): the nearest one's distance when that is within
+  // search_radius, otherwise a value in (search_radius, that distance] (a plane's
+  // distance stands for a triangle beyond the search): a bound a caller may
+  // reuse while c moves less than it.
   void query_among(const Eigen::Vector3d& c, double search_radius, const uint32_t* triangles,
                    std::size_t count, std::vector<SurfaceContact>& out, double* nearest) const;
 

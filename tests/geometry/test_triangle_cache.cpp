@@ -94,9 +94,11 @@ TEST(TriangleCache, BoxEdgesAndCornersAsFreshQueries) {
               0.006, 0.0015, 4000);
 }
 
-// query_among's `nearest`: the distance to the nearest listed triangle, by brute
-// force over closest_point_on_triangle (MeshWall reuses it as a bound, so it must
-// never exceed the true distance beyond round-off).
+// query_among's `nearest` against the distance to the nearest listed triangle, by
+// brute force over closest_point_on_triangle: MeshWall reuses it as a bound, so it
+// must never exceed the true distance beyond round-off; it is that distance when a
+// triangle is within the search, and above the search when none is (else the bound
+// would never clear a grain).
 TEST(TriangleCache, QueryAmongReportsTheNearestListedTriangle) {
   const wg::MeshScene scene(wg::make_box(Vector3d(0, 0, 0), Vector3d(0.06, 0.03, 0.006)));
   const auto& m = scene.mesh();
@@ -104,7 +106,7 @@ TEST(TriangleCache, QueryAmongReportsTheNearestListedTriangle) {
   std::uniform_real_distribution<double> u(-0.01, 0.07);
   std::vector<uint32_t> near;
   std::vector<wg::SurfaceContact> contacts;
-  int touching = 0, separated = 0;
+  int touching = 0, separated = 0, bounded_below = 0;
   for (int i = 0; i < 2000; ++i) {
     const Vector3d c(u(rng), 0.5 * u(rng), 0.25 * u(rng));
     scene.triangles_near(c, 0.02, near);
@@ -121,12 +123,15 @@ TEST(TriangleCache, QueryAmongReportsTheNearestListedTriangle) {
       EXPECT_EQ(nearest, std::numeric_limits<double>::infinity());
       continue;
     }
-    EXPECT_NEAR(nearest, brute, 1e-15);
+    EXPECT_LE(nearest, brute + 1e-15);
     for (const auto& k : contacts) EXPECT_GE(k.distance, nearest);
     EXPECT_EQ(!contacts.empty(), nearest <= 0.004);
+    if (!contacts.empty()) EXPECT_NEAR(nearest, brute, 1e-15);
+    bounded_below += contacts.empty() && nearest < brute - 1e-12;
     touching += !contacts.empty();
     separated += contacts.empty();
   }
   EXPECT_GT(touching, 100);  // both kinds of centre occur
   EXPECT_GT(separated, 100);
+  EXPECT_GT(bounded_below, 100);  // the plane's distance stood in for a far triangle's
 }
