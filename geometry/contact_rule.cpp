@@ -119,6 +119,13 @@ bool absorbed_by(const SurfaceRule& rule, std::vector<Candidate>& c, uint32_t i,
 void reduce_to_surface_contacts(const SurfaceRule& rule, RuleScratch& s,
                                 std::vector<SurfaceContact>& out) {
   out.clear();
+  // One candidate, the usual grain at a wall: no other candidate can hide it
+  // (c), share its point (b) or its surface (d), so it is the contact; the steps
+  // below would reach the same answer at ~40 ns.
+  if (s.candidates.size() == 1) {
+    out.push_back(s.candidates[0].contact);
+    return;
+  }
   index_by_triangle(s);
   drop_hidden_features(rule, s);
   join_surfaces(rule, s);
