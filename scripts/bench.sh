@@ -9,7 +9,10 @@ build=${WETMIX_BUILD:-build}
 steps=${1:-1000}
 states=$build/bench_states
 mkdir -p "$states"
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
+# Spinning at the barriers, as LIGGGHTS's MPI ranks poll: passive waiting puts the threads to
+# sleep at every barrier and costs two threads 12-20 % on the mixer, 2x on the 740-pebble case,
+# on free cores (docs/performance.md, session 20). On a busy machine set OMP_WAIT_POLICY=PASSIVE.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-ACTIVE}
 bench=$build/bench/wetmix_bench_case
 [[ -x $bench ]] || { echo "scripts/bench.sh: $bench missing (build first)" >&2; exit 2; }
 uptime

@@ -25,7 +25,10 @@ repeat=${REPEAT:-3}
 work=$build/bench_peer
 states=$build/bench_states
 mkdir -p "$work" "$states"
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
+# Spinning at the barriers, as LIGGGHTS's MPI ranks poll: passive waiting puts the threads to
+# sleep at every barrier and costs two threads 12-20 % on the mixer, 2x on the 740-pebble case,
+# on free cores (docs/performance.md, session 20). On a busy machine set OMP_WAIT_POLICY=PASSIVE.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-ACTIVE}
 bench=$build/bench/wetmix_bench_case
 for tool in "$bench" liggghts mpirun; do
   command -v "$tool" > /dev/null || { echo "scripts/bench_peer.sh: $tool missing" >&2; exit 2; }

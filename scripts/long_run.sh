@@ -106,7 +106,9 @@ snapshots() {
   done
 }
 
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}  # other work on the cores costs it less
+# Passive waiting: other work on the cores costs the run less. On cores left to the run,
+# OMP_WAIT_POLICY=ACTIVE is 12-20 % faster on two threads (docs/performance.md, session 20).
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 start=$(date +%s)
 snapshots &
 snapshots_pid=$!
