@@ -15,10 +15,11 @@ archer=/usr/lib/llvm-14/lib/libarcher.so
 tests=(tests/verification/test_verification_invariants tests/mesh_walls/test_mesh_walls
   tests/verification/test_verification_neighbor_list tests/verification/test_verification_insertion
   tests/io/io_checkpoint_tests)
+mkdir -p "$build"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DWETMIX_TSAN=ON -DWETMIX_MPI=OFF \
   -DWETMIX_ONLY="geometry;src/moisture;src/models;src/core;src/io;tests/verification;tests/mesh_walls;tests/io" \
-  > "$build.cmake.log" 2>&1 || { cat "$build.cmake.log" >&2; exit 1; }
+  > "$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
 ninja -C "$build" "${tests[@]##*/}"
 
 export OMP_TOOL_LIBRARIES=$archer ARCHER_OPTIONS=verbose=1 OMP_NUM_THREADS=2 \
