@@ -126,7 +126,9 @@ TEST(TriangleCache, QueryAmongReportsTheNearestListedTriangle) {
     EXPECT_LE(nearest, brute + 1e-15);
     for (const auto& k : contacts) EXPECT_GE(k.distance, nearest);
     EXPECT_EQ(!contacts.empty(), nearest <= 0.004);
-    if (!contacts.empty()) EXPECT_NEAR(nearest, brute, 1e-15);
+    if (!contacts.empty()) {
+      EXPECT_NEAR(nearest, brute, 1e-15);
+    }
     bounded_below += contacts.empty() && nearest < brute - 1e-12;
     touching += !contacts.empty();
     separated += contacts.empty();
