@@ -196,14 +196,14 @@ void MeshScene::query_among(const Eigen::Vector3d& c, double search_radius,
     // search + tolerance the exact distance cannot round to within `search` (the
     // candidates stay those of the exact test), and the plane distance still bounds
     // `nearest` from below, all find_for's bound needs.
-    const Triangle& tri = s.mesh.triangles[triangles[k]];
+    const uint32_t t = triangles[k];
     const double height =
-        std::abs(s.mesh.face_normals[triangles[k]].dot(c - s.mesh.vertices[tri[0]]));
+        std::abs(s.mesh.face_normals[t].dot(c - s.mesh.vertices[s.mesh.triangles[t][0]]));
     if (height > search_radius + s.tolerance) {
       closest = std::min(closest, height);
       continue;
     }
-    Candidate cand = make_candidate(s.mesh, triangles[k], c);
+    Candidate cand = make_candidate(s.mesh, t, c);
     closest = std::min(closest, cand.contact.distance);
     if (cand.contact.distance > search_radius) continue;
     cand.parent = static_cast<uint32_t>(scratch.candidates.size());
