@@ -1,7 +1,8 @@
 // The particle-pair loop through the SIMD contact batch (models/contact_batch.hpp):
-// a scalar pass over the listed pairs does the distance test and gathers each
-// touching pair into a lane; every eight touching pairs are computed together and
-// their shares added in pair order, as Simulation::pair_forces adds them.
+// per chunk of 64 listed pairs a pass without branches does the distance tests
+// (ChunkTest), then each touching pair is gathered into a lane; every eight
+// touching pairs are computed together and their shares added in pair order, as
+// Simulation::pair_forces adds them.
 // GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
 // (a known false positive, GCC bug 105593); the pragma must precede Eigen's include.
 #pragma GCC diagnostic ignored "-Wuninitialized"
@@ -45,6 +46,32 @@ void gather(Batch& x, int l, const ParticleStore& s, const Vec3& d, double ra, d
   x.pbx[l] = pb.x(), x.pby[l] = pb.y(), x.pbz[l] = pb.z();
 }
 
+// The distance tests of up to kSize listed pairs from `first`, without branches
+// (whether a pair touches changes along the list at random; a mispredicted branch
+// per change cost more than the test): the offsets of the touching pairs, and of
+// the separated ones that still hold state, in pair order.
+struct ChunkTest {
+  static constexpr std::size_t kSize = 64;
+  std::uint32_t touching[kSize], dropped[kSize];
+  std::uint32_t touching_count = 0, dropped_count = 0;
+
+  void run(const PairList& list, const Eigen::Vector4d* spheres, std::size_t first, std::size_t n) {
+    const auto* pairs = list.pairs.data() + first;
+    const std::uint8_t* holds = list.holds_state.data() + first;
+    std::uint32_t nt = 0, nd = 0;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const Eigen::Vector4d& sa = spheres[pairs[k][0]];
+      const Eigen::Vector4d& sb = spheres[pairs[k][1]];
+      const Vec3 d = sa.head<3>() - sb.head<3>();
+      const double touch = sa[3] + sb[3];
+      const bool apart = d.squaredNorm() >= touch * touch;
+      touching[nt] = k, nt += !apart;
+      dropped[nd] = k, nd += apart & (holds[k] != 0);
+    }
+    touching_count = nt, dropped_count = nd;
+  }
+};
+
 }  // namespace
 
 void Simulation::prepare_batch() {
@@ -79,7 +106,6 @@ void Simulation::pair_forces_batched(int part) {
   const std::size_t materials = pairs_.material_count();
   Batch x;
   std::size_t lane_pair[Batch::lanes];
-  const std::size_t last = list_.pairs.empty() ? 0 : list_.pairs.size() - 1;
   int filled = 0;
   // Adds the filled lanes' shares; the rolling torques only with a CDT pair, the
   // type A magnitudes only with a type A pair (batch_cdt_, batch_type_a_).
@@ -113,28 +139,34 @@ void Simulation::pair_forces_batched(int part) {
       add_lanes(std::bool_constant<true>{}, std::bool_constant<true>{});
     filled = 0;
   };
-  for (std::size_t p = partition_.first_pair[part]; p < partition_.first_pair[part + 1]; ++p) {
-    const auto [ia, ib] = list_.pairs[p];
-    // The history streams from memory (72 bytes a pair); the spring's line is asked
-    // for 16 pairs ahead (1 % in paired runs; docs/performance.md).
-    __builtin_prefetch(&std::get<kHertz>(list_.history[std::min(p + 16, last)]));
-    const Eigen::Vector4d& sa = spheres_[ia];
-    const Eigen::Vector4d& sb = spheres_[ib];
-    const Vec3 d = sa.head<3>() - sb.head<3>();
-    const double touch = sa[3] + sb[3];
-    if (d.squaredNorm() >= touch * touch) {
-      if (list_.holds_state[p]) {
-        Effects::reset(list_.history[p]);
-        list_.holds_state[p] = 0;
-      }
-      continue;
+  // A chunk's distance tests first (ChunkTest), then the lanes in pair order.
+  ChunkTest chunk;
+  const std::size_t end = partition_.first_pair[part + 1];
+  for (std::size_t first = partition_.first_pair[part]; first < end; first += ChunkTest::kSize) {
+    chunk.run(list_, spheres_.data(), first, std::min(ChunkTest::kSize, end - first));
+    const std::uint32_t nd = chunk.dropped_count, nt = chunk.touching_count;
+    const std::uint32_t *dropped = chunk.dropped, *touching = chunk.touching;
+    for (std::uint32_t q = 0; q < nd; ++q) {
+      const std::size_t p = first + dropped[q];
+      Effects::reset(list_.history[p]);
+      list_.holds_state[p] = 0;
     }
-    gather(x, filled, s, d, sa[3], sb[3], ia, ib);
-    x.set_constants(filled, batch_constants_[s.material[ia] * materials + s.material[ib]]);
-    const Vec3& spring = std::get<kHertz>(list_.history[p]).spring;
-    x.sx[filled] = spring.x(), x.sy[filled] = spring.y(), x.sz[filled] = spring.z();
-    lane_pair[filled++] = p;
-    if (filled == Batch::lanes) flush();
+    for (std::uint32_t q = 0; q < nt; ++q) {
+      const std::size_t p = first + touching[q];
+      // The history streams from memory (72 bytes a pair); the spring's line is asked
+      // for four touching pairs ahead.
+      if (q + 4 < nt) __builtin_prefetch(&std::get<kHertz>(list_.history[first + touching[q + 4]]));
+      const auto [ia, ib] = list_.pairs[p];
+      const Eigen::Vector4d& sa = spheres_[ia];
+      const Eigen::Vector4d& sb = spheres_[ib];
+      const Vec3 d = sa.head<3>() - sb.head<3>();
+      gather(x, filled, s, d, sa[3], sb[3], ia, ib);
+      x.set_constants(filled, batch_constants_[s.material[ia] * materials + s.material[ib]]);
+      const Vec3& spring = std::get<kHertz>(list_.history[p]).spring;
+      x.sx[filled] = spring.x(), x.sy[filled] = spring.y(), x.sz[filled] = spring.z();
+      lane_pair[filled++] = p;
+      if (filled == Batch::lanes) flush();
+    }
   }
   if (filled > 0) flush();
 }
