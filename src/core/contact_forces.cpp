@@ -190,19 +190,30 @@ void Simulation::part_wall_forces(int part) {
   if (walls_.empty()) return;
   std::fill(loads.begin(), loads.end(), WallLoad{});
   const std::uint32_t end = partition_.first_index[part + 1];
-  // A grain at a wall reads its used slots (104 bytes each, mostly not in cache;
-  // their copy was 60 % of wall_forces with only the first line asked for): all
-  // of their lines are asked for a few grains ahead.
-  constexpr std::uint32_t ahead = 8;
   // A grain every wall has proven far from (far_walls_, walls 0–31 only) and
-  // without slots to clear has nothing to do here: most grains of a mixer.
+  // without slots to clear has nothing to do here: most grains of a mixer. Which
+  // grains do is found for 64 at a time without branches (they lie scattered
+  // along the index: a branch per grain mispredicted), then they are done in order.
   const auto wall_count = static_cast<std::uint32_t>(walls_.size());
   const bool may_skip = wall_count <= 32;
   const std::uint32_t all_far = wall_count >= 32 ? ~0u : (1u << wall_count) - 1u;
-  for (std::uint32_t i = partition_.first_index[part]; i < end; ++i) {
-    if (i + ahead < end && slot_count_[i + ahead] > 0) prefetch_slots(i + ahead);
-    if (may_skip && far_walls_[i] == all_far && slot_count_[i] == 0) continue;
-    wall_forces(i, loads.data());
+  // A grain at a wall reads its used slots (104 bytes each, mostly not in cache;
+  // their copy was 60 % of wall_forces with only the first line asked for): all
+  // of their lines are asked for a few grains at walls ahead.
+  constexpr std::uint32_t kChunk = 64, ahead = 4;
+  std::uint32_t busy[kChunk];
+  for (std::uint32_t first = partition_.first_index[part]; first < end; first += kChunk) {
+    const std::uint32_t n = std::min(kChunk, end - first);
+    std::uint32_t count = 0;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t i = first + k;
+      busy[count] = i;
+      count += !may_skip | (far_walls_[i] != all_far) | (slot_count_[i] != 0);
+    }
+    for (std::uint32_t q = 0; q < count; ++q) {
+      if (q + ahead < count && slot_count_[busy[q + ahead]] > 0) prefetch_slots(busy[q + ahead]);
+      wall_forces(busy[q], loads.data());
+    }
   }
 }
 
