@@ -1,6 +1,10 @@
 // The contact kernels of Simulation: particle pairs from the neighbour list and
 // particle–wall contacts from the walls' queries, in one parallel region per
 // step over the parts of Simulation::Partition.
+// GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
+// (GCC bug 105593; kick_lanes.hpp): the pragma must precede Eigen's include.
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <omp.h>
 
 #include <algorithm>
@@ -9,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/kick.hpp"
+#include "core/kick_lanes.hpp"
 #include "core/simulation.hpp"
 
 namespace wetmix::core {
@@ -169,10 +174,18 @@ void Simulation::forces_and_kick(double h) {
     add_spills(lo, hi);
     const StateFilter filter = state_filter();
     with_rolling_terms([&](auto cdt, auto type_a) {
+      constexpr bool c = decltype(cdt)::value, a = decltype(type_a)::value;
+#if defined(__AVX512F__)
+      // Eight at a time, as every kick of this build (kick_lanes.hpp).
+      for (std::uint32_t i = lo; i < hi && h > 0.0; i += 8)
+        bad |=
+            !kick_lanes<c, a>(i, static_cast<int>(std::min<std::uint32_t>(8, hi - i)), h, filter);
+#else
       for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {
-        kick<decltype(cdt)::value, decltype(type_a)::value>(i, h);
+        kick<c, a>(i, h);
         bad |= !filter.ok(store_.position[i], store_.velocity[i], store_.omega[i]);
       }
+#endif
     });
   }
   for (auto& l : wall_loads_) l = WallLoad{};

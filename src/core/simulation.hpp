@@ -325,6 +325,15 @@ class Simulation {
     const bool stops = config_.domain && !config_.remove_outside;
     return {config_.max_speed * config_.max_speed, stops ? &*config_.domain : nullptr};
   }
+  // Particles [i, i + n), n ≤ 8, through the AVX-512 lanes (kick_lanes.hpp; defined on
+  // such builds only). drift_lanes is drift_range's work for them: false, with nothing
+  // written, when a closing kick leaves one rejected. kick_lanes is the closing kick of
+  // forces_and_kick: false when one is rejected (written all the same).
+  template <bool Close, bool Cdt, bool TypeA>
+  bool drift_lanes(std::uint32_t i, int n, double h, const StateFilter& filter, bool& moved,
+                   bool& outside);
+  template <bool Cdt, bool TypeA>
+  bool kick_lanes(std::uint32_t i, int n, double h, const StateFilter& filter);
   void check_state() const;
   // Why particle i's state x, v, ω stops the run (check_state's test), if it does.
   std::optional<InstabilityError> state_error(std::size_t i, const Vec3& x, const Vec3& v,

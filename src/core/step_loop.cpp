@@ -2,6 +2,10 @@
 // half kick, drift, forces at the new positions, half kick — with the instability
 // guard after each closing kick. Within run() the closing half kick of every step
 // but the last is left for the next step's opening pass, which does it first.
+// GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
+// (GCC bug 105593; kick_lanes.hpp): the pragma must precede Eigen's include.
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -9,6 +13,7 @@
 #include <cmath>
 
 #include "core/kick.hpp"
+#include "core/kick_lanes.hpp"
 #include "core/simulation.hpp"
 
 namespace wetmix::core {
@@ -92,24 +97,36 @@ void Simulation::drift_range(std::uint32_t lo, std::uint32_t hi, double h, Drift
   const bool watch_domain = config_.remove_outside && config_.domain.has_value();
   const StateFilter filter = state_filter();
   bool moved = false, outside = false;
-  for (std::uint32_t i = lo; i < hi; ++i) {
-    if constexpr (Close) {  // the last step's closing kick and its check
+  auto one_by_one = [&](std::uint32_t from, std::uint32_t to) {
+    for (std::uint32_t i = from; i < to; ++i) {
+      if constexpr (Close) {  // the last step's closing kick and its check
+        kick<Cdt, TypeA>(i, h);
+        if (!filter.ok(s.position[i], s.velocity[i], s.omega[i])) note_rejected(i, tally);
+      }
       kick<Cdt, TypeA>(i, h);
-      if (!filter.ok(s.position[i], s.velocity[i], s.omega[i])) note_rejected(i, tally);
+      const Vec3 x = s.position[i] + dt * s.velocity[i];
+      s.position[i] = x;
+      spheres_[i] << x, s.radius[i];
+      s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
+      s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
+      s.force[i].setZero();
+      s.torque[i].setZero();
+      if constexpr (Cdt) s.rolling_torque[i].setZero();  // else +0 already (kick.hpp)
+      if constexpr (TypeA) s.rolling_resistance[i] = 0.0;
+      if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
+      if (watch_domain) outside |= !config_.domain->contains(x);
     }
-    kick<Cdt, TypeA>(i, h);
-    const Vec3 x = s.position[i] + dt * s.velocity[i];
-    s.position[i] = x;
-    spheres_[i] << x, s.radius[i];
-    s.velocity_predicted[i] = s.velocity[i] + 0.5 * dt * (s.force[i] * s.inv_mass[i] + g);
-    s.omega_predicted[i] = s.omega[i] + 0.5 * dt * s.inv_inertia[i] * s.torque[i];
-    s.force[i].setZero();
-    s.torque[i].setZero();
-    if constexpr (Cdt) s.rolling_torque[i].setZero();  // else +0 already (kick.hpp)
-    if constexpr (TypeA) s.rolling_resistance[i] = 0.0;
-    if (compare) moved |= (x - reference_[i]).squaredNorm() > limit;
-    if (watch_domain) outside |= !config_.domain->contains(x);
+  };
+#if defined(__AVX512F__)
+  // Eight at a time (kick_lanes.hpp); one by one only where a closing kick
+  // rejects a particle, for note_rejected's state.
+  for (std::uint32_t i = lo; i < hi; i += 8) {
+    const int n = static_cast<int>(std::min<std::uint32_t>(8, hi - i));
+    if (!drift_lanes<Close, Cdt, TypeA>(i, n, h, filter, moved, outside)) one_by_one(i, i + n);
   }
+#else
+  one_by_one(lo, hi);
+#endif
   tally.moved = moved;
   tally.outside = outside;
 }

@@ -8,3 +8,4 @@ wetmix_test(test_verification_neighbor_list SOURCES test_neighbor_list.cpp LIBS 
 wetmix_test(test_verification_plane_wall SOURCES test_plane_wall.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_insertion SOURCES test_insertion.cpp LIBS wetmix_core LABELS verification)
 wetmix_test(test_verification_fused_steps SOURCES test_fused_steps.cpp LIBS wetmix_core LABELS verification)
+wetmix_test(test_verification_kick_lanes SOURCES test_kick_lanes.cpp LIBS wetmix_core LABELS verification)
