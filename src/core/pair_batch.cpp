@@ -1,6 +1,7 @@
 // The particle-pair loop through the SIMD contact batch (models/contact_batch.hpp):
 // per chunk of 64 listed pairs a pass without branches does the distance tests
-// (ChunkTest), then each touching pair is gathered into a lane; every eight
+// (ChunkTest), then each touching pair is gathered into a lane (on AVX-512 builds
+// eight at a time, gather_lanes, the particles' rows transposed); every eight
 // touching pairs are computed together and their shares added in pair order, as
 // Simulation::pair_forces adds them.
 // GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
@@ -30,8 +31,8 @@ constexpr models::EffectMask kHertzBit = models::EffectMask{1} << kHertz;
 constexpr models::EffectMask kRollingBit = models::EffectMask{1} << kRolling;
 
 // Copies a pair's kinematic inputs into lane l (the loads pair_forces makes).
-void gather(Batch& x, int l, const ParticleStore& s, const Vec3& d, double ra, double rb,
-            std::uint32_t i, std::uint32_t j) {
+[[maybe_unused]] void gather(Batch& x, int l, const ParticleStore& s, const Vec3& d, double ra,
+                             double rb, std::uint32_t i, std::uint32_t j) {
   x.dx[l] = d.x(), x.dy[l] = d.y(), x.dz[l] = d.z(), x.ra[l] = ra, x.rb[l] = rb;
   x.ma[l] = s.mass[i], x.mb[l] = s.mass[j];
   const Vec3 v = s.velocity[i] - s.velocity[j];
@@ -45,6 +46,67 @@ void gather(Batch& x, int l, const ParticleStore& s, const Vec3& d, double ra, d
   x.pax[l] = pa.x(), x.pay[l] = pa.y(), x.paz[l] = pa.z();
   x.pbx[l] = pb.x(), x.pby[l] = pb.y(), x.pbz[l] = pb.z();
 }
+
+#if defined(__AVX512F__)
+// Eight rows of four doubles (x, y, z, w) as lanes: the rows in pairs per vector,
+// then unpacked and permuted.
+struct Rows4 {
+  __m512d x, y, z, w;
+};
+Rows4 transpose(const __m256d* r) {
+  auto pair = [&](int k) { return _mm512_insertf64x4(_mm512_castpd256_pd512(r[k]), r[k + 4], 1); };
+  const __m512d q0 = pair(0), q1 = pair(1), q2 = pair(2), q3 = pair(3);
+  const __m512d t0 = _mm512_unpacklo_pd(q0, q1), t1 = _mm512_unpackhi_pd(q0, q1);
+  const __m512d t2 = _mm512_unpacklo_pd(q2, q3), t3 = _mm512_unpackhi_pd(q2, q3);
+  const __m512i lo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
+  const __m512i hi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+  return {_mm512_permutex2var_pd(t0, lo, t2), _mm512_permutex2var_pd(t1, lo, t3),
+          _mm512_permutex2var_pd(t0, hi, t2), _mm512_permutex2var_pd(t1, hi, t3)};
+}
+// The Vec3 of eight particles (or eight springs) as lanes x, y, z.
+template <class Row>
+Rows4 lanes_of(const std::uint32_t* index, Row row) {
+  __m256d r[8];
+  for (int l = 0; l < 8; ++l) r[l] = _mm256_maskz_loadu_pd(0x7, row(index[l]));
+  return transpose(r);
+}
+void put(Batch::A& to, __m512d v) {
+  _mm512_storeu_pd(to.data(), v);
+}
+void put_difference(Batch::A& x, Batch::A& y, Batch::A& z, const Rows4& a, const Rows4& b) {
+  put(x, _mm512_sub_pd(a.x, b.x)), put(y, _mm512_sub_pd(a.y, b.y)), put(z, _mm512_sub_pd(a.z, b.z));
+}
+void put(Batch::A& x, Batch::A& y, Batch::A& z, const Rows4& a) {
+  put(x, a.x), put(y, a.y), put(z, a.z);
+}
+
+// gather's loads and differences for all eight lanes at once: lane l holds pair
+// (a[l], b[l]), its spring at springs[l] (the same values as gather, bit for bit).
+void gather_lanes(Batch& x, const ParticleStore& s, const Eigen::Vector4d* spheres,
+                  const std::uint32_t* a, const std::uint32_t* b, const Vec3* const* springs) {
+  auto sphere_lanes = [&](const std::uint32_t* index) {
+    __m256d r[8];
+    for (int l = 0; l < 8; ++l) r[l] = _mm256_loadu_pd(spheres[index[l]].data());
+    return transpose(r);
+  };
+  const Rows4 sa = sphere_lanes(a), sb = sphere_lanes(b);
+  put_difference(x.dx, x.dy, x.dz, sa, sb);
+  put(x.ra, sa.w), put(x.rb, sb.w);
+  auto of = [](const std::vector<Vec3>& v) {
+    return [&v](std::uint32_t i) { return v[i].data(); };
+  };
+  put_difference(x.vx, x.vy, x.vz, lanes_of(a, of(s.velocity)), lanes_of(b, of(s.velocity)));
+  put_difference(x.px, x.py, x.pz, lanes_of(a, of(s.velocity_predicted)),
+                 lanes_of(b, of(s.velocity_predicted)));
+  put(x.wax, x.way, x.waz, lanes_of(a, of(s.omega)));
+  put(x.wbx, x.wby, x.wbz, lanes_of(b, of(s.omega)));
+  put(x.pax, x.pay, x.paz, lanes_of(a, of(s.omega_predicted)));
+  put(x.pbx, x.pby, x.pbz, lanes_of(b, of(s.omega_predicted)));
+  const std::uint32_t lane[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+  put(x.sx, x.sy, x.sz, lanes_of(lane, [&](std::uint32_t l) { return springs[l]->data(); }));
+  for (int l = 0; l < 8; ++l) x.ma[l] = s.mass[a[l]], x.mb[l] = s.mass[b[l]];
+}
+#endif
 
 // The distance tests of up to kSize listed pairs from `first`, without branches
 // (whether a pair touches changes along the list at random; a mispredicted branch
@@ -128,7 +190,16 @@ void Simulation::pair_forces_batched(int part) {
     }
   };
   // Computes the filled lanes (the rest repeat lane 0) and adds their shares.
+#if defined(__AVX512F__)
+  std::uint32_t lane_a[Batch::lanes], lane_b[Batch::lanes];
+  const Vec3* lane_spring[Batch::lanes];
+#endif
   auto flush = [&] {
+#if defined(__AVX512F__)
+    for (int l = filled; l < Batch::lanes; ++l)  // the rest repeat lane 0, as pad does
+      lane_a[l] = lane_a[0], lane_b[l] = lane_b[0], lane_spring[l] = lane_spring[0];
+    gather_lanes(x, s, spheres_.data(), lane_a, lane_b, lane_spring);
+#endif
     x.pad(filled);
     x.compute(config_.dt);
     if (!batch_type_a_)
@@ -157,13 +228,16 @@ void Simulation::pair_forces_batched(int part) {
       // for four touching pairs ahead.
       if (q + 4 < nt) __builtin_prefetch(&std::get<kHertz>(list_.history[first + touching[q + 4]]));
       const auto [ia, ib] = list_.pairs[p];
-      const Eigen::Vector4d& sa = spheres_[ia];
-      const Eigen::Vector4d& sb = spheres_[ib];
-      const Vec3 d = sa.head<3>() - sb.head<3>();
-      gather(x, filled, s, d, sa[3], sb[3], ia, ib);
       x.set_constants(filled, batch_constants_[s.material[ia] * materials + s.material[ib]]);
       const Vec3& spring = std::get<kHertz>(list_.history[p]).spring;
+#if defined(__AVX512F__)
+      lane_a[filled] = ia, lane_b[filled] = ib, lane_spring[filled] = &spring;  // flush gathers
+#else
+      const Eigen::Vector4d& sa = spheres_[ia];
+      const Eigen::Vector4d& sb = spheres_[ib];
+      gather(x, filled, s, sa.head<3>() - sb.head<3>(), sa[3], sb[3], ia, ib);
       x.sx[filled] = spring.x(), x.sy[filled] = spring.y(), x.sz[filled] = spring.z();
+#endif
       lane_pair[filled++] = p;
       if (filled == Batch::lanes) flush();
     }
