@@ -8,8 +8,11 @@
 // (a known false positive, GCC bug 105593); the pragma must precede Eigen's include.
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 #include "core/simulation.hpp"
@@ -120,8 +123,11 @@ struct ChunkTest {
   void run(const PairList& list, const Eigen::Vector4d* spheres, std::size_t first, std::size_t n) {
     const auto* pairs = list.pairs.data() + first;
     const std::uint8_t* holds = list.holds_state.data() + first;
-    std::uint32_t nt = 0, nd = 0;
-    for (std::uint32_t k = 0; k < n; ++k) {
+    std::uint32_t nt = 0, nd = 0, k = 0;
+#if defined(__AVX512F__)
+    for (; k + 8 <= n; k += 8) eight(pairs + k, holds + k, spheres, k, nt, nd);
+#endif
+    for (; k < n; ++k) {
       const Eigen::Vector4d& sa = spheres[pairs[k][0]];
       const Eigen::Vector4d& sb = spheres[pairs[k][1]];
       const Vec3 d = sa.head<3>() - sb.head<3>();
@@ -132,6 +138,47 @@ struct ChunkTest {
     }
     touching_count = nt, dropped_count = nd;
   }
+
+#if defined(__AVX512F__)
+  // Pairs k … k+7 at once: the spheres' rows transposed into lanes (not gathered:
+  // eight gathers cost more than the scalar loads), the same test as the scalar
+  // loop — (dx² + dy²) + dz² with the last step fused, as GCC compiles Eigen's
+  // squaredNorm there, in the rounding-mode forms that it does not fuse further —
+  // and the offsets compressed into the lists.
+  void eight(const std::array<std::uint32_t, 2>* pairs, const std::uint8_t* holds,
+             const Eigen::Vector4d* spheres, std::uint32_t k, std::uint32_t& nt,
+             std::uint32_t& nd) {
+    constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+    __m256d ra[8], rb[8];
+    for (int l = 0; l < 8; ++l) {
+      ra[l] = _mm256_loadu_pd(spheres[pairs[l][0]].data());
+      rb[l] = _mm256_loadu_pd(spheres[pairs[l][1]].data());
+    }
+    const Rows4 a = transpose(ra), b = transpose(rb);
+    const __m512d dx = _mm512_sub_pd(a.x, b.x), dy = _mm512_sub_pd(a.y, b.y),
+                  dz = _mm512_sub_pd(a.z, b.z);
+    const __m512d xy = _mm512_add_round_pd(_mm512_mul_round_pd(dx, dx, kRound),
+                                           _mm512_mul_round_pd(dy, dy, kRound), kRound);
+    const __m512d dist2 = _mm512_fmadd_round_pd(dz, dz, xy, kRound);
+    const __m512d touch = _mm512_add_pd(a.w, b.w);
+    const __m512d touch2 = _mm512_mul_round_pd(touch, touch, kRound);
+    const __mmask8 near = _mm512_cmp_pd_mask(dist2, touch2, _CMP_NGE_UQ);  // !(d² ≥ t²)
+    std::uint64_t held8;
+    std::memcpy(&held8, holds, sizeof held8);
+    const __mmask8 held = _mm512_cmpneq_epi64_mask(
+        _mm512_and_si512(_mm512_srlv_epi64(_mm512_set1_epi64(static_cast<long long>(held8)),
+                                           _mm512_set_epi64(56, 48, 40, 32, 24, 16, 8, 0)),
+                         _mm512_set1_epi64(0xff)),
+        _mm512_setzero_si512());
+    const __mmask8 drop = static_cast<__mmask8>(~near & held);
+    const __m256i offsets = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)),
+                                             _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    _mm256_mask_compressstoreu_epi32(touching + nt, near, offsets);
+    _mm256_mask_compressstoreu_epi32(dropped + nd, drop, offsets);
+    nt += static_cast<std::uint32_t>(__builtin_popcount(near));
+    nd += static_cast<std::uint32_t>(__builtin_popcount(drop));
+  }
+#endif
 };
 
 }  // namespace
