@@ -1,8 +1,8 @@
 // The particle-pair loop through the SIMD contact batch (models/contact_batch.hpp):
 // per chunk of 64 listed pairs a pass without branches does the distance tests
 // (ChunkTest), then each touching pair is gathered into a lane (on AVX-512 builds
-// eight at a time, gather_lanes, the particles' rows transposed); every eight
-// touching pairs are computed together and their shares added in pair order, as
+// eight at a time, gather_lanes, the particles' rows transposed); every sixteen
+// touching pairs (PairBatch::lanes) are computed together and their shares added in pair order, as
 // Simulation::pair_forces adds them.
 // GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
 // (a known false positive, GCC bug 105593); the pragma must precede Eigen's include.
@@ -73,41 +73,46 @@ Rows4 lanes_of(const std::uint32_t* index, Row row) {
   for (int l = 0; l < 8; ++l) r[l] = _mm256_maskz_loadu_pd(0x7, row(index[l]));
   return transpose(r);
 }
-void put(Batch::A& to, __m512d v) {
-  _mm512_storeu_pd(to.data(), v);
-}
-void put_difference(Batch::A& x, Batch::A& y, Batch::A& z, const Rows4& a, const Rows4& b) {
-  put(x, _mm512_sub_pd(a.x, b.x)), put(y, _mm512_sub_pd(a.y, b.y)), put(z, _mm512_sub_pd(a.z, b.z));
-}
-void put(Batch::A& x, Batch::A& y, Batch::A& z, const Rows4& a) {
-  put(x, a.x), put(y, a.y), put(z, a.z);
-}
+// Writes lanes [base, base + 8) of the batch's arrays.
+struct LaneWriter {
+  int base;
+  void put(Batch::A& to, __m512d v) const { _mm512_storeu_pd(to.data() + base, v); }
+  void put(Batch::A& x, Batch::A& y, Batch::A& z, const Rows4& a) const {
+    put(x, a.x), put(y, a.y), put(z, a.z);
+  }
+  void put_difference(Batch::A& x, Batch::A& y, Batch::A& z, const Rows4& a, const Rows4& b) const {
+    put(x, _mm512_sub_pd(a.x, b.x)), put(y, _mm512_sub_pd(a.y, b.y)),
+        put(z, _mm512_sub_pd(a.z, b.z));
+  }
+};
 
-// gather's loads and differences for all eight lanes at once: lane l holds pair
-// (a[l], b[l]), its spring at springs[l] (the same values as gather, bit for bit).
-void gather_lanes(Batch& x, const ParticleStore& s, const Eigen::Vector4d* spheres,
+// gather's loads and differences for eight lanes at once, from lane `base`: lane
+// base + l holds pair (a[l], b[l]), its spring at springs[l] (the same values as
+// gather, bit for bit).
+void gather_lanes(Batch& x, int base, const ParticleStore& s, const Eigen::Vector4d* spheres,
                   const std::uint32_t* a, const std::uint32_t* b, const Vec3* const* springs) {
+  const LaneWriter w{base};
   auto sphere_lanes = [&](const std::uint32_t* index) {
     __m256d r[8];
     for (int l = 0; l < 8; ++l) r[l] = _mm256_loadu_pd(spheres[index[l]].data());
     return transpose(r);
   };
   const Rows4 sa = sphere_lanes(a), sb = sphere_lanes(b);
-  put_difference(x.dx, x.dy, x.dz, sa, sb);
-  put(x.ra, sa.w), put(x.rb, sb.w);
+  w.put_difference(x.dx, x.dy, x.dz, sa, sb);
+  w.put(x.ra, sa.w), w.put(x.rb, sb.w);
   auto of = [](const std::vector<Vec3>& v) {
     return [&v](std::uint32_t i) { return v[i].data(); };
   };
-  put_difference(x.vx, x.vy, x.vz, lanes_of(a, of(s.velocity)), lanes_of(b, of(s.velocity)));
-  put_difference(x.px, x.py, x.pz, lanes_of(a, of(s.velocity_predicted)),
-                 lanes_of(b, of(s.velocity_predicted)));
-  put(x.wax, x.way, x.waz, lanes_of(a, of(s.omega)));
-  put(x.wbx, x.wby, x.wbz, lanes_of(b, of(s.omega)));
-  put(x.pax, x.pay, x.paz, lanes_of(a, of(s.omega_predicted)));
-  put(x.pbx, x.pby, x.pbz, lanes_of(b, of(s.omega_predicted)));
+  w.put_difference(x.vx, x.vy, x.vz, lanes_of(a, of(s.velocity)), lanes_of(b, of(s.velocity)));
+  w.put_difference(x.px, x.py, x.pz, lanes_of(a, of(s.velocity_predicted)),
+                   lanes_of(b, of(s.velocity_predicted)));
+  w.put(x.wax, x.way, x.waz, lanes_of(a, of(s.omega)));
+  w.put(x.wbx, x.wby, x.wbz, lanes_of(b, of(s.omega)));
+  w.put(x.pax, x.pay, x.paz, lanes_of(a, of(s.omega_predicted)));
+  w.put(x.pbx, x.pby, x.pbz, lanes_of(b, of(s.omega_predicted)));
   const std::uint32_t lane[8] = {0, 1, 2, 3, 4, 5, 6, 7};
-  put(x.sx, x.sy, x.sz, lanes_of(lane, [&](std::uint32_t l) { return springs[l]->data(); }));
-  for (int l = 0; l < 8; ++l) x.ma[l] = s.mass[a[l]], x.mb[l] = s.mass[b[l]];
+  w.put(x.sx, x.sy, x.sz, lanes_of(lane, [&](std::uint32_t l) { return springs[l]->data(); }));
+  for (int l = 0; l < 8; ++l) x.ma[base + l] = s.mass[a[l]], x.mb[base + l] = s.mass[b[l]];
 }
 #endif
 
@@ -245,7 +250,8 @@ void Simulation::pair_forces_batched(int part) {
 #if defined(__AVX512F__)
     for (int l = filled; l < Batch::lanes; ++l)  // the rest repeat lane 0, as pad does
       lane_a[l] = lane_a[0], lane_b[l] = lane_b[0], lane_spring[l] = lane_spring[0];
-    gather_lanes(x, s, spheres_.data(), lane_a, lane_b, lane_spring);
+    for (int g = 0; g < Batch::lanes; g += 8)
+      gather_lanes(x, g, s, spheres_.data(), lane_a + g, lane_b + g, lane_spring + g);
 #endif
     x.pad(filled);
     x.compute(config_.dt);

@@ -20,8 +20,10 @@
 
 namespace wetmix::core {
 
-// The SIMD contact batch the pair loop uses: eight doubles, one AVX-512 register.
-using PairBatch = models::ContactBatch<8>;
+// The SIMD contact batch the pair loop uses: sixteen pairs, two AVX-512 registers a
+// quantity, so that one half's square roots and divisions overlap the other's (3-5 %
+// over eight, docs/performance.md session 21).
+using PairBatch = models::ContactBatch<16>;
 
 struct SimulationConfig {
   double dt = 1e-6;

@@ -66,6 +66,7 @@ Pair random_pair(std::mt19937_64& rng, int kind) {
 struct Expected {
   Vec3 force, torque_i, torque_j, rolling_i, rolling_j, spring;
   double resistance_i, resistance_j;
+  double normal_parts;  // |elastic| + |damping|: the magnitudes the normal force is the sum of
 };
 
 Expected scalar(const Pair& p, double dt) {
@@ -102,7 +103,8 @@ Expected scalar(const Pair& p, double dt) {
           r.rolling_j,
           std::get<kHertz>(state).spring,
           r.resistance_i,
-          r.resistance_j};
+          r.resistance_j,
+          std::abs(r.normal_elastic) + std::abs(r.normal_damping)};
 }
 
 void load(Batch& x, int l, const Pair& p) {
@@ -119,9 +121,11 @@ void load(Batch& x, int l, const Pair& p) {
   x.set_constants(l, p.c);
 }
 
-// |a − b| within `tol` of the larger magnitude involved.
-void expect_near(const Vec3& a, const Vec3& b, double tol, const char* what, int lane) {
-  const double scale = std::max({a.norm(), b.norm(), 1e-300});
+// |a − b| within `tol` of the larger magnitude involved (`parts`: of the terms a and
+// b are sums of, where they cancel).
+void expect_near(const Vec3& a, const Vec3& b, double tol, const char* what, int lane,
+                 double parts = 0.0) {
+  const double scale = std::max({a.norm(), b.norm(), parts, 1e-300});
   EXPECT_LE((a - b).norm(), tol * scale)
       << what << " lane " << lane << ": " << a.transpose() << " vs " << b.transpose();
 }
@@ -149,7 +153,9 @@ TEST(ContactBatch, EveryLaneMatchesTheOneContactPath) {
       // Round-off of a few dozen operations, and the overlap's cancellation: a one-ulp
       // change of the distance changes δ = R_i + R_j − |d| by ε (R_i + R_j)/δ relative.
       const double tol = 1e-12 + 1e-14 * (p.ra + p.rb) / x.overlap[l];
-      expect_near(Vec3(x.fx[l], x.fy[l], x.fz[l]), e.force, tol, "force", l);
+      // The normal force is elastic minus damping: where a fast separation makes them
+      // nearly cancel, their round-off is relative to them, not to the sum.
+      expect_near(Vec3(x.fx[l], x.fy[l], x.fz[l]), e.force, tol, "force", l, e.normal_parts);
       expect_near(Vec3(x.tix[l], x.tiy[l], x.tiz[l]), e.torque_i, tol, "torque i", l);
       expect_near(Vec3(x.tjx[l], x.tjy[l], x.tjz[l]), e.torque_j, tol, "torque j", l);
       expect_near(Vec3(x.sx[l], x.sy[l], x.sz[l]), e.spring, tol, "spring", l);
