@@ -29,6 +29,10 @@ mkdir -p "$work" "$states"
 # sleep at every barrier and costs two threads 12-20 % on the mixer, 2x on the 740-pebble case,
 # on free cores (docs/performance.md, session 20). On a busy machine set OMP_WAIT_POLICY=PASSIVE.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-ACTIVE}
+# Each thread kept on its own core, as HPC users run OpenMP codes (and mpirun binds ranks):
+# unbound, the scheduler moved the two threads between the vCPUs, ~4 % of a two-thread step
+# (docs/performance.md, session 21).
+export OMP_PROC_BIND=${OMP_PROC_BIND:-close} OMP_PLACES=${OMP_PLACES:-cores}
 bench=$build/bench/wetmix_bench_case
 for tool in "$bench" liggghts mpirun; do
   command -v "$tool" > /dev/null || { echo "scripts/bench_peer.sh: $tool missing" >&2; exit 2; }
