@@ -22,9 +22,15 @@ namespace wetmix::core::lanes {
 // Every a·b + c of the lanes is an explicit fma; no other product feeds a sum
 // (the type A guard's ω·factor + 0 rounds the same fused or not), so the compiler's
 // contraction cannot make one call site round differently from another.
-inline __m512d mul(__m512d a, __m512d b) { return _mm512_mul_pd(a, b); }
-inline __m512d add(__m512d a, __m512d b) { return _mm512_add_pd(a, b); }
-inline __m512d sub(__m512d a, __m512d b) { return _mm512_sub_pd(a, b); }
+inline __m512d mul(__m512d a, __m512d b) {
+  return _mm512_mul_pd(a, b);
+}
+inline __m512d add(__m512d a, __m512d b) {
+  return _mm512_add_pd(a, b);
+}
+inline __m512d sub(__m512d a, __m512d b) {
+  return _mm512_sub_pd(a, b);
+}
 inline __m512d fma(__m512d a, __m512d b, __m512d c) {
   return _mm512_fmadd_pd(a, b, c);
 }

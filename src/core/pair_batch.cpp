@@ -2,8 +2,8 @@
 // per chunk of 64 listed pairs a pass without branches does the distance tests
 // (ChunkTest), then each touching pair is gathered into a lane (on AVX-512 builds
 // eight at a time, gather_lanes, the particles' rows transposed); every sixteen
-// touching pairs (PairBatch::lanes) are computed together and their shares added in pair order, as
-// Simulation::pair_forces adds them.
+// touching pairs (PairBatch::lanes) are computed together and their shares added
+// in pair order, as Simulation::pair_forces adds them.
 // GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
 // (a known false positive, GCC bug 105593); the pragma must precede Eigen's include.
 #pragma GCC diagnostic ignored "-Wuninitialized"
