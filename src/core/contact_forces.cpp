@@ -425,6 +425,7 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
   WallSlot* slots = &slots_[i * kWallSlots];
   const int old_count = slot_count_[i];
   if (count == 0 && old_count == 0) return;
+  if (count == 1) return one_wall_contact(i, hits[0], hit_wall[0], slots, old_count, loads);
   // The new contacts are written in place of the old ones, read from a copy
   // (only this particle's part touches its slots).
   std::array<WallSlot, kWallSlots> old_slots;
@@ -444,6 +445,26 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
   // Slots beyond the count stay at their defaults.
   std::fill(slots + kept, slots + std::max(kept, old_count), WallSlot{});
   slot_count_[i] = static_cast<std::uint8_t>(kept);
+}
+
+// The usual grain at a wall, one contact: its history is updated in slot 0, not
+// copied out and back (the same state and sums as wall_forces' general path).
+void Simulation::one_wall_contact(std::size_t i, const WallHit& hit, int w, WallSlot* slots,
+                                  int old_count, WallLoad* loads) {
+  const int best = matching_slot(slots, old_count, 0u, w, hit.normal);
+  if (best > 0)
+    slots[0].state = slots[best].state;
+  else if (best < 0 && old_count > 0)  // beyond the count the slots hold their defaults
+    slots[0].state = Effects::States{};
+  const bool kept = wall_contact(i, hit, w, slots[0].state, loads);
+  if (kept) {
+    slots[0].wall = w;
+    slots[0].normal = hit.normal;
+  } else {
+    slots[0] = WallSlot{};
+  }
+  std::fill(slots + 1, slots + std::max(1, old_count), WallSlot{});
+  slot_count_[i] = kept ? 1 : 0;
 }
 
 }  // namespace wetmix::core

@@ -114,6 +114,31 @@ void gather_lanes(Batch& x, int base, const ParticleStore& s, const Eigen::Vecto
   w.put(x.sx, x.sy, x.sz, lanes_of(lane, [&](std::uint32_t l) { return springs[l]->data(); }));
   for (int l = 0; l < 8; ++l) x.ma[base + l] = s.mass[a[l]], x.mb[base + l] = s.mass[b[l]];
 }
+
+// Lanes [base, base + 8) of three lane arrays as eight rows (x, y, z, 0):
+// transpose's inverse, so that each lane's Vec3 is one register.
+void rows_of(const Batch::A& x, const Batch::A& y, const Batch::A& z, int base, __m256d* r) {
+  const __m512d vx = _mm512_loadu_pd(x.data() + base), vy = _mm512_loadu_pd(y.data() + base);
+  const __m512d vz = _mm512_loadu_pd(z.data() + base), vw = _mm512_setzero_pd();
+  const __m512d t0 = _mm512_unpacklo_pd(vx, vy), t1 = _mm512_unpackhi_pd(vx, vy);
+  const __m512d t2 = _mm512_unpacklo_pd(vz, vw), t3 = _mm512_unpackhi_pd(vz, vw);
+  const __m512i lo = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0);
+  const __m512i hi = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+  const __m512d u[4] = {_mm512_permutex2var_pd(t0, lo, t2), _mm512_permutex2var_pd(t1, lo, t3),
+                        _mm512_permutex2var_pd(t0, hi, t2), _mm512_permutex2var_pd(t1, hi, t3)};
+  for (int k = 0; k < 4; ++k) {  // u[k] holds rows k and k + 4
+    r[k] = _mm512_castpd512_pd256(u[k]);
+    r[k + 4] = _mm512_extractf64x4_pd(u[k], 1);
+  }
+}
+
+// to += v on a Vec3 (three doubles; the fourth is not touched): the sums of `to += Vec3`.
+void add_row(Vec3& to, __m256d v) {
+  _mm256_mask_storeu_pd(to.data(), 0x7, _mm256_add_pd(_mm256_maskz_loadu_pd(0x7, to.data()), v));
+}
+__m256d negated(__m256d v) {
+  return _mm256_xor_pd(v, _mm256_set1_pd(-0.0));
+}
 #endif
 
 // The distance tests of up to kSize listed pairs from `first`, without branches
@@ -223,6 +248,43 @@ void Simulation::pair_forces_batched(int part) {
   int filled = 0;
   // Adds the filled lanes' shares; the rolling torques only with a CDT pair, the
   // type A magnitudes only with a type A pair (batch_cdt_, batch_type_a_).
+#if defined(__AVX512F__)
+  // The same shares from rows (rows_of): each Vec3 one register, one masked
+  // load-add-store per sum, in the same pair order and with the same sums.
+  auto add_lanes = [&](auto rolling, auto resistance) {
+    constexpr bool r = decltype(rolling)::value, m = decltype(resistance)::value;
+    for (int g = 0; g < filled; g += 8) {
+      __m256d f[8], ti[8], tj[8], tau[8], spring[8];
+      rows_of(x.fx, x.fy, x.fz, g, f), rows_of(x.tix, x.tiy, x.tiz, g, ti);
+      rows_of(x.tjx, x.tjy, x.tjz, g, tj), rows_of(x.sx, x.sy, x.sz, g, spring);
+      if constexpr (r) rows_of(x.taux, x.tauy, x.tauz, g, tau);
+      const int n = std::min(8, filled - g);
+      for (int q = 0; q < n; ++q) {
+        const int l = g + q;
+        const std::size_t p = lane_pair[l];
+        const auto [ia, ib] = list_.pairs[p];
+        auto& state = list_.history[p];
+        if (!(x.overlap[l] > 0.0)) {  // rounded to contact: Effects::evaluate's separated branch
+          Effects::reset(state);
+          list_.holds_state[p] = 0;
+          continue;
+        }
+        _mm256_mask_storeu_pd(std::get<kHertz>(state).spring.data(), 0x7, spring[q]);
+        list_.holds_state[p] = 1;
+        auto share = [&](std::uint32_t i, __m256d fi, __m256d t, __m256d roll, double res) {
+          const bool own = i < own_end;
+          const std::uint32_t k = own ? i : i - own_end;
+          add_row(own ? store_.force[k] : b.force[k], fi);
+          add_row(own ? store_.torque[k] : b.torque[k], t);
+          if constexpr (r) add_row(own ? store_.rolling_torque[k] : b.rolling[k], roll);
+          if constexpr (m) (own ? store_.rolling_resistance[k] : b.resistance[k]) += res;
+        };
+        share(ia, f[q], ti[q], r ? negated(tau[q]) : f[q], x.res_i[l]);
+        share(ib, negated(f[q]), tj[q], r ? tau[q] : f[q], x.res_j[l]);
+      }
+    }
+  };
+#else
   auto add_lanes = [&](auto rolling, auto resistance) {
     for (int l = 0; l < filled; ++l) {
       const std::size_t p = lane_pair[l];
@@ -241,6 +303,7 @@ void Simulation::pair_forces_batched(int part) {
       add_share<r, m>(b, own_end, ib, -f, Vec3(x.tjx[l], x.tjy[l], x.tjz[l]), tau, x.res_j[l]);
     }
   };
+#endif
   // Computes the filled lanes (the rest repeat lane 0) and adds their shares.
 #if defined(__AVX512F__)
   std::uint32_t lane_a[Batch::lanes], lane_b[Batch::lanes];

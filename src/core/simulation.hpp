@@ -294,6 +294,8 @@ class Simulation {
   bool wall_contact(std::size_t i, const WallHit& hit, int wall, models::Effects::States& state,
                     WallLoad* loads);
   void wall_forces(std::size_t i, WallLoad* loads);
+  void one_wall_contact(std::size_t i, const WallHit& hit, int wall, WallSlot* slots, int old_count,
+                        WallLoad* loads);
   // The half kick of particle i (kick.hpp), reading the rolling terms the table makes.
   template <bool Cdt, bool TypeA>
   void kick(std::size_t i, double h);
