@@ -35,12 +35,14 @@ void MeshWall::update(double t) {
   pose_ = motion_.pose(t);
   twist_ = motion_.twist(t);
   world_bounds_ = transformed_bounds(body_bounds_, pose_);
-  if (cache_skin_ > 0.0 && drift_since_epoch() > cache_skin_) start_epoch();
+  if (cache_skin_ > 0.0 && drift_since_epoch() > epoch_limit_) start_epoch();
 }
 
 void MeshWall::start_epoch() {
   ++epoch_;
   epoch_pose_ = pose_;
+  const bool at_rest = twist_.angular.isZero(0.0) && twist_.linear_at_origin.isZero(0.0);
+  epoch_limit_ = (at_rest ? kRestingDrift : 1.0) * cache_skin_;
 }
 
 // How far any body-frame point c with |c − body_centre_| ≤ claim_radius_ has
@@ -92,17 +94,17 @@ void MeshWall::reset_particles(std::size_t particles, double skin) {
 
 // A cache holds the triangles within search + slack + one skin of its centre,
 // as find_for's test requires. An empty one is made `far` when no triangle lies
-// even within kReachSkins skins (then its reach is that): at the gathering,
+// even within far_skins() beyond the search (then its reach is that): at the gathering,
 // centre c_g (body frame, pose P_g, world point x_g); later, at x and pose P,
 // |c − c_g| ≤ |x − x_g| + |P⁻¹x_g − P_g⁻¹x_g|. The first term is ≤ one skin
 // (both within half a skin of the positions at the list rebuild, which also
-// resets the caches); the second ≤ two skins (P_g and P each within one skin of
-// the epoch pose, drift_since_epoch, for c_g and points a skin from it within
-// claim_radius_). So no triangle comes within `search` while the epoch lasts.
+// resets the caches); the second ≤ 2 epoch_limit_ (P_g and P each within the
+// epoch's limit of its pose, drift_since_epoch, for c_g and points a skin from it
+// within claim_radius_). So no triangle comes within `search` while the epoch lasts.
 void MeshWall::gather(TriangleCache& cache, const Vec3& centre_body, double search) const {
   thread_local std::vector<std::uint32_t> near;
   const double reach = search + cache_slack_ + cache_skin_;
-  const double far_reach = search + cache_slack_ + kReachSkins * cache_skin_;
+  const double far_reach = search + cache_slack_ + far_skins();
   const double claimable = claim_radius_ - kReachSkins * cache_skin_;
   const bool may_claim =
       claimable > 0.0 && (centre_body - body_centre_).squaredNorm() < claimable * claimable;
@@ -135,11 +137,11 @@ double MeshWall::nearest_cached(const TriangleCache& cache) const {
 
 // The body's points move, in the world, as far as body-frame points do for a
 // fixed world point (|P⁻¹P_e y − y| is symmetric in the two poses): within an
-// epoch ≤ two skins between any two poses, the particle ≤ one skin, so a sphere
-// kReachSkins skins beyond the box cannot come within `reach` while it lasts.
+// epoch ≤ 2 epoch_limit_ between any two poses, the particle ≤ one skin, so a sphere
+// far_skins() beyond the box cannot come within `reach` while it lasts.
 bool MeshWall::far_outside(const Vec3& centre, double reach) const {
   if (cache_skin_ <= 0.0 || !cache_enabled_) return false;
-  const double clear = reach + cache_slack_ + kReachSkins * cache_skin_;
+  const double clear = reach + cache_slack_ + far_skins();
   return world_bounds_.squaredExteriorDistance(centre) > clear * clear;
 }
 

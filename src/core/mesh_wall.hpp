@@ -33,7 +33,7 @@ class MeshWall final : public Wall {
   // find() from the triangles cached for the particle: Embree is asked again
   // only when the particle has moved, in the body frame, further than the skin
   // from where they were gathered (with radius + margin + skin), or
-  // kReachSkins skins for a far cache (gather()).
+  // far_skins() for a far cache (gather()).
   int find_for(std::size_t particle, const Vec3& centre, double radius, double margin, WallHit* out,
                int max) override;
   void reset_particles(std::size_t particles, double skin) override;
@@ -42,7 +42,7 @@ class MeshWall final : public Wall {
     return particle < cache_.size() && cache_[particle].far && cache_[particle].epoch == epoch_;
   }
   std::uint64_t epoch() const override { return epoch_; }
-  // The bounding box is kReachSkins skins further than `reach` (proof in mesh_wall.cpp).
+  // The bounding box is far_skins() further than `reach` (proof in mesh_wall.cpp).
   bool far_outside(const Vec3& centre, double reach) const override;
   // Off: find_for asks Embree every time (the same contacts; for comparisons).
   void use_triangle_cache(bool on) { cache_enabled_ = on; }
@@ -63,15 +63,20 @@ class MeshWall final : public Wall {
 
   // The triangles within `reach` of `centre` (body frame); reach < 0: none gathered.
   static constexpr int kCachedTriangles = 14;
-  // A far cache reaches this many skins beyond the search radius: one skin for
-  // the particle's own motion since the list rebuild, two for the body's (an epoch).
+  // A far cache reaches one skin beyond the search radius for the particle's own
+  // motion since the list rebuild, and twice the epoch's limit for the body's:
+  // a skin for a moving body, kRestingDrift of one for a body at rest when its
+  // epoch began (a drum, a closed door: its grains near it but not at it are then
+  // far, and skipped, until it moves). The claim's margin keeps three skins.
   static constexpr double kReachSkins = 3.0;
+  static constexpr double kRestingDrift = 1e-3;
+  double far_skins() const { return cache_skin_ + 2.0 * epoch_limit_; }
   struct TriangleCache {
     Vec3 centre = Vec3::Zero();
     double reach = -1.0;
     std::uint16_t count = 0;
     bool overflow = false;  // more than kCachedTriangles: ask Embree every time
-    bool far = false;       // nothing within kReachSkins skins: far_from() may say so
+    bool far = false;       // nothing within far_skins(): far_from() may say so
     std::uint32_t epoch = 0;
     // No cached triangle is nearer to bound_centre than `nearest`: set at the
     // gathering (bound_centre = centre) and again at every exact query, so that
@@ -89,6 +94,7 @@ class MeshWall final : public Wall {
   // of body_centre_.
   std::uint32_t epoch_ = 0;
   geometry::Pose epoch_pose_;
+  double epoch_limit_ = 0.0;  // the body's drift that ends the epoch
   Vec3 body_centre_ = Vec3::Zero();
   double claim_radius_ = 0.0;
 

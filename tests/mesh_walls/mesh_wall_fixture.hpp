@@ -48,11 +48,12 @@ inline std::unique_ptr<core::PlaneWall> plane_wall(const Vec3& point, const Vec3
 
 // A closed box [-0.05, 0.05]³ m and in it a blade (0.08 × 0.006 × 0.03 m on
 // the floor) turning at 30 rad/s about z: walls 0 and 1 of the stirred-box tests.
-inline void add_stirred_box(core::Simulation& sim) {
+// The blade turns from `start` (s); at rest before.
+inline void add_stirred_box(core::Simulation& sim, double start = 0.0) {
   sim.add_wall(mesh_wall(geometry::make_box(Vec3(-0.05, -0.05, -0.05), Vec3(0.05, 0.05, 0.05),
                                             geometry::NormalDirection::Inward)));
   geometry::MotionTimeline spin;
-  spin.add(geometry::Rotate{.axis = Vec3::UnitZ(), .angular_speed = 30.0});
+  spin.add(geometry::Rotate{.axis = Vec3::UnitZ(), .angular_speed = 30.0, .start = start});
   sim.add_wall(
       mesh_wall(geometry::make_box(Vec3(-0.04, -0.003, -0.05), Vec3(0.04, 0.003, -0.02)), spin));
 }

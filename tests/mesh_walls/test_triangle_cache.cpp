@@ -20,7 +20,9 @@ struct Outcome {
   std::size_t far_from_blade = 0;  // particles the blade called far at the end
 };
 
-Outcome stir(bool cache, int threads) {
+// `rest_steps` > 0: the blade stays at rest for that many steps, then turns
+// (the state at the end of the rest goes to `at_rest`).
+Outcome stir(bool cache, int threads, int rest_steps = 0, Outcome* at_rest = nullptr) {
   SimSetup setup;
   setup.effect_names = {"hertz_mindlin", "rolling_friction"};
   setup.contact = Contact{0.3, 0.5};
@@ -28,7 +30,8 @@ Outcome stir(bool cache, int threads) {
   core::SimulationConfig cfg = base.config();
   cfg.threads = threads;
   core::Simulation run(base.materials(), base.pair_table(), cfg);
-  add_stirred_box(run);
+  // Half a step past the rest's last step, so that its last pose is still the first.
+  add_stirred_box(run, rest_steps > 0 ? (rest_steps + 0.5) * cfg.dt : 0.0);
   for (const auto& w : run.walls()) dynamic_cast<core::MeshWall&>(*w).use_triangle_cache(cache);
   // Grains on a loose lattice above the blade, thrown down onto it.
   for (int k = 0; k < 300; ++k) {
@@ -36,22 +39,29 @@ Outcome stir(bool cache, int threads) {
                  -0.01 + 0.0065 * (k / 169));
     run.add_particle(x, kSandRadius, 0, Vec3(0, 0, -0.8));
   }
-  run.run(3000);
-  Outcome o;
-  const auto& p = run.particles();
-  o.position.resize(p.size());
-  o.velocity.resize(p.size());
-  o.omega.resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    o.position[p.id[i]] = p.position[i];
-    o.velocity[p.id[i]] = p.velocity[i];
-    o.omega[p.id[i]] = p.omega[i];
+  auto outcome = [&run] {
+    Outcome o;
+    const auto& p = run.particles();
+    o.position.resize(p.size());
+    o.velocity.resize(p.size());
+    o.omega.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      o.position[p.id[i]] = p.position[i];
+      o.velocity[p.id[i]] = p.velocity[i];
+      o.omega[p.id[i]] = p.omega[i];
+    }
+    o.loads = run.wall_loads();
+    o.rebuilds = run.rebuild_count();
+    o.blade_epochs = run.walls()[1]->epoch();
+    for (std::size_t i = 0; i < p.size(); ++i) o.far_from_blade += run.walls()[1]->far_from(i);
+    return o;
+  };
+  if (rest_steps > 0) {
+    run.run(rest_steps);
+    if (at_rest) *at_rest = outcome();
   }
-  o.loads = run.wall_loads();
-  o.rebuilds = run.rebuild_count();
-  o.blade_epochs = run.walls()[1]->epoch();
-  for (std::size_t i = 0; i < p.size(); ++i) o.far_from_blade += run.walls()[1]->far_from(i);
-  return o;
+  run.run(3000 - rest_steps);
+  return outcome();
 }
 
 void expect_identical(const Outcome& a, const Outcome& b) {
@@ -86,4 +96,65 @@ TEST(MeshWallTriangleCache, SameTrajectoriesAsFreshQueries) {
 
 TEST(MeshWallTriangleCache, SameTrajectoriesOnTwoThreads) {
   expect_identical(stir(false, 2), stir(true, 2));
+}
+
+// A body at rest when its epoch begins ends the epoch as soon as it moves
+// (MeshWall::kRestingDrift), so its far claims may reach only a skin beyond
+// the search: the blade rests while the grains land on it, then turns among them.
+TEST(MeshWallTriangleCache, BodyStartingToTurnAmongGrainsItCalledFar) {
+  Outcome fresh_rest, cached_rest;
+  const Outcome fresh = stir(false, 1, 1500, &fresh_rest);
+  const Outcome cached = stir(true, 1, 1500, &cached_rest);
+  expect_identical(fresh_rest, cached_rest);
+  expect_identical(fresh, cached);
+  // At rest the blade ends no epoch of its own (one per rebuild).
+  EXPECT_EQ(cached_rest.blade_epochs, cached_rest.rebuilds);
+  // The grains lie on the blade when it starts, and it then ends epochs of its own.
+  EXPECT_GT(fresh_rest.loads[1].force.norm(), 0.0);
+  EXPECT_GT(cached.blade_epochs - cached_rest.blade_epochs, cached.rebuilds - cached_rest.rebuilds);
+}
+
+TEST(MeshWallTriangleCache, BodyStartingToTurnOnTwoThreads) {
+  expect_identical(stir(false, 2, 1500), stir(true, 2, 1500));
+}
+
+// The rule itself: a grain 2.5 skins clear of a plate (beyond its radius) is
+// called far by the plate at rest, not by the same plate moving (a skin of its
+// own drift in an epoch, twice); 3.5 skins clear, by both.
+TEST(MeshWallTriangleCache, FarClaimsReachASkinAtRestThreeMoving) {
+  const double skin = 0.0015, r = kSandRadius;
+  for (const bool moving : {false, true}) {
+    geometry::MotionTimeline motion;
+    if (moving) motion.add(geometry::Translate{.velocity = Vec3(0.0, 0.0, 1e-3)});
+    auto wall = mesh_wall(square_plate(0.05, 4), motion);
+    wall->update(0.1);  // mid-motion (at its start the twist may still be zero)
+    wall->reset_particles(2, skin);
+    core::WallHit hits[4];
+    EXPECT_EQ(wall->find_for(0, Vec3(0.001, 0.002, 1e-4 + r + 2.5 * skin), r, 0.0, hits, 4), 0);
+    EXPECT_EQ(wall->find_for(1, Vec3(0.001, 0.002, 1e-4 + r + 3.5 * skin), r, 0.0, hits, 4), 0);
+    EXPECT_EQ(wall->far_from(0), !moving) << (moving ? "moving" : "at rest");
+    EXPECT_TRUE(wall->far_from(1)) << (moving ? "moving" : "at rest");
+  }
+}
+
+// Why a resting body's epoch must end as soon as it moves: a grain 1.2 skins
+// clear of a plate at rest is called far; the plate then rises 0.9 skin (less
+// than a moving body's epoch allows) and the grain sinks 0.4 skin (less than the
+// half skin of the list's rule): they touch, so the claim must be gone.
+TEST(MeshWallTriangleCache, FarClaimOfABodyAtRestEndsWhenItMoves) {
+  const double skin = 0.0015, r = kSandRadius;
+  geometry::MotionTimeline motion;
+  motion.add(
+      geometry::Translate{.velocity = Vec3(0.0, 0.0, 0.9 * skin), .start = 1.0, .stop = 2.0});
+  auto wall = mesh_wall(square_plate(0.05, 4), motion);
+  wall->update(0.0);
+  wall->reset_particles(1, skin);
+  core::WallHit hits[4];
+  const Vec3 x0(0.001, 0.002, r + 1.2 * skin);
+  ASSERT_EQ(wall->find_for(0, x0, r, 0.0, hits, 4), 0);
+  ASSERT_TRUE(wall->far_from(0));
+  wall->update(2.0);
+  const bool claimed = wall->far_from(0);
+  EXPECT_EQ(wall->find_for(0, x0 - Vec3(0.0, 0.0, 0.4 * skin), r, 0.0, hits, 4), 1);
+  EXPECT_FALSE(claimed);  // a claim still standing would have skipped that contact
 }
