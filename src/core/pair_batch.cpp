@@ -246,6 +246,14 @@ void Simulation::pair_forces_batched(int part) {
   Batch x;
   std::size_t lane_pair[Batch::lanes];
   int filled = 0;
+  // False for a lane rounded to contact (Effects::evaluate's separated branch: its
+  // history is reset); the pair holds state exactly when it is kept.
+  auto keeps_contact = [&](int l, std::size_t p) {
+    const bool touching = x.overlap[l] > 0.0;
+    if (!touching) Effects::reset(list_.history[p]);
+    list_.holds_state[p] = touching;
+    return touching;
+  };
   // Adds the filled lanes' shares; the rolling torques only with a CDT pair, the
   // type A magnitudes only with a type A pair (batch_cdt_, batch_type_a_).
 #if defined(__AVX512F__)
@@ -263,14 +271,8 @@ void Simulation::pair_forces_batched(int part) {
         const int l = g + q;
         const std::size_t p = lane_pair[l];
         const auto [ia, ib] = list_.pairs[p];
-        auto& state = list_.history[p];
-        if (!(x.overlap[l] > 0.0)) {  // rounded to contact: Effects::evaluate's separated branch
-          Effects::reset(state);
-          list_.holds_state[p] = 0;
-          continue;
-        }
-        _mm256_mask_storeu_pd(std::get<kHertz>(state).spring.data(), 0x7, spring[q]);
-        list_.holds_state[p] = 1;
+        if (!keeps_contact(l, p)) continue;
+        _mm256_mask_storeu_pd(std::get<kHertz>(list_.history[p]).spring.data(), 0x7, spring[q]);
         auto share = [&](std::uint32_t i, __m256d fi, __m256d t, __m256d roll, double res) {
           const bool own = i < own_end;
           const std::uint32_t k = own ? i : i - own_end;
@@ -279,6 +281,7 @@ void Simulation::pair_forces_batched(int part) {
           if constexpr (r) add_row(own ? store_.rolling_torque[k] : b.rolling[k], roll);
           if constexpr (m) (own ? store_.rolling_resistance[k] : b.resistance[k]) += res;
         };
+        // Without CDT pairs tau is not set and the rolling argument goes unused.
         share(ia, f[q], ti[q], r ? negated(tau[q]) : f[q], x.res_i[l]);
         share(ib, negated(f[q]), tj[q], r ? tau[q] : f[q], x.res_j[l]);
       }
@@ -289,14 +292,8 @@ void Simulation::pair_forces_batched(int part) {
     for (int l = 0; l < filled; ++l) {
       const std::size_t p = lane_pair[l];
       const auto [ia, ib] = list_.pairs[p];
-      auto& state = list_.history[p];
-      if (!(x.overlap[l] > 0.0)) {  // rounded to contact: Effects::evaluate's separated branch
-        Effects::reset(state);
-        list_.holds_state[p] = 0;
-        continue;
-      }
-      std::get<kHertz>(state).spring = Vec3(x.sx[l], x.sy[l], x.sz[l]);
-      list_.holds_state[p] = 1;
+      if (!keeps_contact(l, p)) continue;
+      std::get<kHertz>(list_.history[p]).spring = Vec3(x.sx[l], x.sy[l], x.sz[l]);
       const Vec3 f(x.fx[l], x.fy[l], x.fz[l]), tau(x.taux[l], x.tauy[l], x.tauz[l]);
       constexpr bool r = decltype(rolling)::value, m = decltype(resistance)::value;
       add_share<r, m>(b, own_end, ia, f, Vec3(x.tix[l], x.tiy[l], x.tiz[l]), -tau, x.res_i[l]);
