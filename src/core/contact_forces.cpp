@@ -351,17 +351,24 @@ int Simulation::wall_hits(std::size_t i, WallHit* hits, int* hit_wall) {
   const double radius = store_.radius[i];
   int count = 0;
   std::uint32_t far = far_walls_[i];
+  // Called with the MeshWall where walls_[w] is one: its calls then go direct.
+  auto ask = [&](auto& wall, int w, std::uint32_t bit) {
+    if (!wall.may_touch(x, radius + margin)) {
+      if (wall.far_outside(x, radius + margin)) far |= bit;
+      return;
+    }
+    const int m = wall.find_for(i, x, radius, margin, hits + count, kWallSlots - count);
+    if (m == 0 && wall.far_from(i)) far |= bit;
+    for (int h = count; h < count + m; ++h) hit_wall[h] = w;
+    count += m;
+  };
   for (int w = 0; w < wall_count && count < kWallSlots; ++w) {
     const std::uint32_t bit = w < 32 ? 1u << w : 0u;
     if (far & bit) continue;
-    if (!walls_[w]->may_touch(x, radius + margin)) {
-      if (walls_[w]->far_outside(x, radius + margin)) far |= bit;
-      continue;
-    }
-    const int m = walls_[w]->find_for(i, x, radius, margin, hits + count, kWallSlots - count);
-    if (m == 0 && walls_[w]->far_from(i)) far |= bit;
-    for (int h = count; h < count + m; ++h) hit_wall[h] = w;
-    count += m;
+    if (MeshWall* mesh = mesh_walls_[w])
+      ask(*mesh, w, bit);
+    else
+      ask(*walls_[w], w, bit);
   }
   far_walls_[i] = far;
   return count;
@@ -394,12 +401,13 @@ bool Simulation::wall_contact(std::size_t i, const WallHit& hit, int w, Effects:
   k.lever_i = radius - 0.5 * k.overlap;
   k.lever_j = 0.0;
   const Vec3 contact = x - k.lever_i * k.normal;
-  const Vec3 wall_velocity = wall.velocity_at(contact);  // one virtual call for both velocities
+  const MeshWall* mesh = mesh_walls_[w];  // its velocities inline, without virtual calls
+  const Vec3 wall_velocity = mesh ? mesh->velocity_at(contact) : wall.velocity_at(contact);
   k.relative_velocity = s.velocity[i] - k.lever_i * s.omega[i].cross(k.normal) - wall_velocity;
   k.damping_velocity =
       s.velocity_predicted[i] - k.lever_i * s.omega_predicted[i].cross(k.normal) - wall_velocity;
   k.omega_i = s.omega[i];
-  k.omega_j = wall.angular_velocity();
+  k.omega_j = mesh ? mesh->angular_velocity() : wall.angular_velocity();
   k.radius_i = radius;
   k.radius_j = 0.0;
   k.r_eff = radius;

@@ -56,10 +56,6 @@ double MeshWall::drift_since_epoch() const {
   return spectral * claim_radius_ + moved.norm();
 }
 
-bool MeshWall::may_touch(const Vec3& centre, double reach) const {
-  return world_bounds_.squaredExteriorDistance(centre) <= reach * reach;
-}
-
 int MeshWall::find(const Vec3& centre, double radius, double margin, WallHit* out, int max) const {
   // Per-thread scratch: find() runs concurrently and must not allocate per call.
   thread_local std::vector<geometry::SurfaceContact> contacts;

@@ -29,7 +29,9 @@ class MeshWall final : public Wall {
   Vec3 angular_velocity() const override { return twist_.angular; }
   // False when the sphere of radius `reach` around `centre` misses the body's
   // world bounding box (a broad phase: such particles are never queried).
-  bool may_touch(const Vec3& centre, double reach) const override;
+  bool may_touch(const Vec3& centre, double reach) const override {
+    return world_bounds_.squaredExteriorDistance(centre) <= reach * reach;
+  }
   // find() from the triangles cached for the particle: Embree is asked again
   // only when the particle has moved, in the body frame, further than the skin
   // from where they were gathered (with radius + margin + skin), or

@@ -40,6 +40,7 @@ std::uint32_t Simulation::add_particle(const Vec3& x, double radius, int materia
 }
 
 int Simulation::add_wall(std::unique_ptr<Wall> wall) {
+  mesh_walls_.push_back(dynamic_cast<MeshWall*>(wall.get()));
   walls_.push_back(std::move(wall));
   wall_loads_.resize(walls_.size());
   for (auto& b : buffers_) b.walls.resize(walls_.size());

@@ -12,6 +12,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/mesh_wall.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/pair_table.hpp"
 #include "core/particles.hpp"
@@ -154,6 +155,9 @@ class Simulation {
   SimulationConfig config_;
   ParticleStore store_;
   std::vector<std::unique_ptr<Wall>> walls_;
+  // walls_[w] as a MeshWall, or null: the wall pass calls a mesh wall's (final)
+  // methods directly, without the virtual calls that kept them from inlining.
+  std::vector<MeshWall*> mesh_walls_;
 
   NeighborGrid grid_;
   PairList list_;
