@@ -29,10 +29,10 @@ struct QueryState {
   std::vector<Candidate>* candidates;
 };
 
-Candidate make_candidate(const TriangleMesh& mesh, uint32_t t, const Eigen::Vector3d& c) {
+// The candidate of triangle t from its closest point tp to c.
+Candidate make_candidate(const TriangleMesh& mesh, uint32_t t, const Eigen::Vector3d& c,
+                         const TrianglePoint& tp) {
   const Triangle& tri = mesh.triangles[t];
-  const TrianglePoint tp = closest_point_on_triangle(c, mesh.vertices[tri[0]],
-                                                     mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
   Candidate cand{};
   cand.alive = true;
   cand.contact.triangle = t;
@@ -55,6 +55,13 @@ Candidate make_candidate(const TriangleMesh& mesh, uint32_t t, const Eigen::Vect
   const bool on_surface = cand.contact.distance == 0.0;
   cand.contact.normal = on_surface ? n : Eigen::Vector3d(offset / cand.contact.distance);
   return cand;
+}
+
+Candidate make_candidate(const TriangleMesh& mesh, uint32_t t, const Eigen::Vector3d& c) {
+  const Triangle& tri = mesh.triangles[t];
+  return make_candidate(mesh, t, c,
+                        closest_point_on_triangle(c, mesh.vertices[tri[0]], mesh.vertices[tri[1]],
+                                                  mesh.vertices[tri[2]]));
 }
 
 struct TriangleQueryState {
@@ -186,10 +193,11 @@ void MeshScene::query_among(const Eigen::Vector3d& c, double search_radius,
   thread_local RuleScratch scratch;
   scratch.candidates.clear();
   out.clear();
-  double closest = std::numeric_limits<double>::infinity();
+  double closest = std::numeric_limits<double>::infinity(), closest2 = closest;
   if (nearest) *nearest = closest;
   if (!(search_radius >= 0.0)) return;
   const Impl& s = *impl_;
+  const double beyond2 = search_radius * search_radius * (1.0 + 1e-12);
   for (std::size_t k = 0; k < count; ++k) {
     // No point of a triangle is nearer than its plane, |n·(c − v₀)| ≤ |c − p|: a
     // third of the cached triangles lie beyond `search` by their plane alone. Past
@@ -203,13 +211,27 @@ void MeshScene::query_among(const Eigen::Vector3d& c, double search_radius,
       closest = std::min(closest, height);
       continue;
     }
-    Candidate cand = make_candidate(s.mesh, t, c);
+    // A side or corner clearly beyond the search needs neither its square root
+    // nor its normal: its squared distance bounds `nearest` (√ is monotonic, so
+    // one root of the least is the least root). Clearly: d² > s²(1 + 10⁻¹²)
+    // rounds to a distance above s; the band below goes the exact way.
+    const Triangle& tri = s.mesh.triangles[t];
+    const TrianglePoint tp = closest_point_on_triangle(
+        c, s.mesh.vertices[tri[0]], s.mesh.vertices[tri[1]], s.mesh.vertices[tri[2]]);
+    if (tp.feature != Feature::Face) {
+      const double d2 = (c - tp.point).squaredNorm();
+      if (d2 > beyond2) {
+        closest2 = std::min(closest2, d2);
+        continue;
+      }
+    }
+    Candidate cand = make_candidate(s.mesh, t, c, tp);
     closest = std::min(closest, cand.contact.distance);
     if (cand.contact.distance > search_radius) continue;
     cand.parent = static_cast<uint32_t>(scratch.candidates.size());
     scratch.candidates.push_back(cand);
   }
-  if (nearest) *nearest = closest;
+  if (nearest) *nearest = std::min(closest, std::sqrt(closest2));
   if (scratch.candidates.empty()) return;
   const SurfaceRule rule{s.mesh, s.edge_is_smooth, s.cos_flat, s.tolerance};
   reduce_to_surface_contacts(rule, scratch, out);
