@@ -1,3 +1,7 @@
+// GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
+// (GCC bug 105593; kick_lanes.hpp): the pragma must precede Eigen's include.
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "core/neighbor_list.hpp"
 
 #include <omp.h>
@@ -5,7 +9,43 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/kick_lanes.hpp"
+
 namespace wetmix::core {
+
+namespace {
+
+#if defined(__AVX512F__)
+struct Lanes8 {
+  unsigned listed, touching;  // bit l: candidate j + l
+};
+
+// list_neighbours' tests of candidates j … j+n−1 at once, with the scalar loop's
+// arithmetic: d² = (dx² + dy²) + dz², the last step fused (as GCC compiles Eigen's
+// squaredNorm there), in the rounding-mode forms that are not fused further.
+Lanes8 candidates8(const ParticleStore& store, std::uint32_t j, int n, const Vec3& xi, double ri,
+                   double extra) {
+  constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  const lanes::V3 x = lanes::load(&store.position[j], lanes::Masks3(n));
+  const __m512d rj = _mm512_maskz_loadu_pd(static_cast<__mmask8>((1u << n) - 1u), &store.radius[j]);
+  const __m512d dx = _mm512_sub_pd(x.x, _mm512_set1_pd(xi.x()));
+  const __m512d dy = _mm512_sub_pd(x.y, _mm512_set1_pd(xi.y()));
+  const __m512d dz = _mm512_sub_pd(x.z, _mm512_set1_pd(xi.z()));
+  const __m512d xy = _mm512_add_round_pd(_mm512_mul_round_pd(dx, dx, kRound),
+                                         _mm512_mul_round_pd(dy, dy, kRound), kRound);
+  const __m512d d2 = _mm512_fmadd_round_pd(dz, dz, xy, kRound);
+  const __m512d touch = _mm512_add_pd(_mm512_set1_pd(ri), rj);
+  const __m512d cut = _mm512_add_pd(touch, _mm512_set1_pd(extra));
+  const __mmask8 valid = static_cast<__mmask8>((1u << n) - 1u);
+  const __mmask8 listed =
+      _mm512_mask_cmp_pd_mask(valid, d2, _mm512_mul_round_pd(cut, cut, kRound), _CMP_NGE_UQ);
+  const __mmask8 touching =
+      _mm512_mask_cmp_pd_mask(listed, d2, _mm512_mul_round_pd(touch, touch, kRound), _CMP_LT_OQ);
+  return {listed, touching};
+}
+#endif
+
+}  // namespace
 
 void PairList::resize(std::size_t n) {
   pairs.resize(n);
@@ -88,7 +128,17 @@ void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int thr
   }
   std::size_t total = 0;
   for (const auto& t : thread_pairs_) total += t.size();
-  // Sized only: HistoryCarrier::restore writes every history entry.
+  // Sized only: HistoryCarrier::restore writes every history entry. So a list that
+  // outgrows its arrays (a bed gains a few pairs between rebuilds) does not copy the
+  // old entries (6 MB for the mixer, most of a rebuild's time) but starts afresh,
+  // with a quarter to spare.
+  if (total > out.history.capacity()) {
+    const std::size_t room = total + total / 4;
+    out.history.clear();
+    out.history.reserve(room);
+    out.pairs.reserve(room);
+    out.holds_state.reserve(room);
+  }
   out.pairs.resize(total);
   out.history.resize(total);
   out.holds_state.resize(total);
@@ -114,13 +164,27 @@ void NeighborGrid::list_neighbours(const ParticleStore& store, double extra, std
       const std::uint32_t begin =
           std::max<std::uint32_t>(cell_start_[row + x0], static_cast<std::uint32_t>(i + 1));
       const std::uint32_t end = cell_start_[row + x1 + 1];
-      for (std::uint32_t j = begin; j < end; ++j) {
+      const auto a = static_cast<std::uint32_t>(i);
+      auto add = [&](std::uint32_t j, bool touches) {
+        (touches ? touching : apart)
+            .push_back(store.id[a] < store.id[j] ? std::array{a, j} : std::array{j, a});
+      };
+      std::uint32_t j = begin;
+#if defined(__AVX512F__)
+      for (; j < end; j += 8) {
+        const int n = static_cast<int>(std::min<std::uint32_t>(8, end - j));
+        const Lanes8 near = candidates8(store, j, n, xi, ri, extra);
+        for (unsigned m = near.listed; m != 0; m &= m - 1) {
+          const int l = __builtin_ctz(m);
+          add(j + l, near.touching >> l & 1u);
+        }
+      }
+#endif
+      for (; j < end; ++j) {
         const double touch = ri + store.radius[j], cut = touch + extra;
         const double d2 = (store.position[j] - xi).squaredNorm();
         if (d2 >= cut * cut) continue;
-        const auto a = static_cast<std::uint32_t>(i);
-        (d2 < touch * touch ? touching : apart)
-            .push_back(store.id[a] < store.id[j] ? std::array{a, j} : std::array{j, a});
+        add(j, d2 < touch * touch);
       }
     }
 }
