@@ -1,5 +1,5 @@
 // GCC 12 flags _mm512_undefined_pd inside its own AVX-512 header as uninitialised
-// (GCC bug 105593; kick_lanes.hpp): the pragma must precede Eigen's include.
+// (GCC bug 105593; lanes.hpp): the pragma must precede Eigen's include.
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include "core/neighbor_list.hpp"
@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/kick_lanes.hpp"
+#include "core/lanes.hpp"
 
 namespace wetmix::core {
 
@@ -27,7 +27,8 @@ Lanes8 candidates8(const ParticleStore& store, std::uint32_t j, int n, const Vec
                    double extra) {
   constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
   const lanes::V3 x = lanes::load(&store.position[j], lanes::Masks3(n));
-  const __m512d rj = _mm512_maskz_loadu_pd(static_cast<__mmask8>((1u << n) - 1u), &store.radius[j]);
+  const __mmask8 valid = static_cast<__mmask8>((1u << n) - 1u);
+  const __m512d rj = _mm512_maskz_loadu_pd(valid, &store.radius[j]);
   const __m512d dx = _mm512_sub_pd(x.x, _mm512_set1_pd(xi.x()));
   const __m512d dy = _mm512_sub_pd(x.y, _mm512_set1_pd(xi.y()));
   const __m512d dz = _mm512_sub_pd(x.z, _mm512_set1_pd(xi.z()));
@@ -36,7 +37,6 @@ Lanes8 candidates8(const ParticleStore& store, std::uint32_t j, int n, const Vec
   const __m512d d2 = _mm512_fmadd_round_pd(dz, dz, xy, kRound);
   const __m512d touch = _mm512_add_pd(_mm512_set1_pd(ri), rj);
   const __m512d cut = _mm512_add_pd(touch, _mm512_set1_pd(extra));
-  const __mmask8 valid = static_cast<__mmask8>((1u << n) - 1u);
   const __mmask8 listed =
       _mm512_mask_cmp_pd_mask(valid, d2, _mm512_mul_round_pd(cut, cut, kRound), _CMP_NGE_UQ);
   const __mmask8 touching =
