@@ -344,7 +344,10 @@ void Simulation::add_spills(std::uint32_t lo, std::uint32_t hi) {
   }
 }
 
-int Simulation::wall_hits(std::size_t i, WallHit* hits, int* hit_wall) {
+// Inline into wall_forces, as one_wall_contact is: a call per grain at a wall and
+// its spills cost more than the walls' arithmetic (docs/performance.md, session 23).
+[[gnu::always_inline]] inline int Simulation::wall_hits(std::size_t i, WallHit* hits,
+                                                        int* hit_wall) {
   const double margin = pairs_.max_range();
   const int wall_count = static_cast<int>(walls_.size());
   const Vec3 x = store_.position[i];
@@ -457,8 +460,9 @@ void Simulation::wall_forces(std::size_t i, WallLoad* loads) {
 
 // The usual grain at a wall, one contact: its history is updated in slot 0, not
 // copied out and back (the same state and sums as wall_forces' general path).
-void Simulation::one_wall_contact(std::size_t i, const WallHit& hit, int w, WallSlot* slots,
-                                  int old_count, WallLoad* loads) {
+[[gnu::always_inline]] inline void Simulation::one_wall_contact(std::size_t i, const WallHit& hit,
+                                                                int w, WallSlot* slots,
+                                                                int old_count, WallLoad* loads) {
   const int best = matching_slot(slots, old_count, 0u, w, hit.normal);
   if (best > 0)
     slots[0].state = slots[best].state;

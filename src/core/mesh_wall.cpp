@@ -64,8 +64,9 @@ int MeshWall::find(const Vec3& centre, double radius, double margin, WallHit* ou
   return to_hits(contacts, out, max);
 }
 
-int MeshWall::to_hits(std::vector<geometry::SurfaceContact>& contacts, WallHit* out,
-                      int max) const {
+// Inline into find and find_for (a call per exact query otherwise).
+[[gnu::always_inline]] inline int MeshWall::to_hits(std::vector<geometry::SurfaceContact>& contacts,
+                                                    WallHit* out, int max) const {
   auto deeper = [](const geometry::SurfaceContact& a, const geometry::SurfaceContact& b) {
     return a.distance < b.distance;
   };

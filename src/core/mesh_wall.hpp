@@ -104,7 +104,8 @@ class MeshWall final : public Wall {
   double nearest_cached(const TriangleCache& cache) const;
   void start_epoch();
   double drift_since_epoch() const;
-  int to_hits(std::vector<geometry::SurfaceContact>& contacts, WallHit* out, int max) const;
+  inline int to_hits(std::vector<geometry::SurfaceContact>& contacts, WallHit* out,
+                     int max) const;  // inline, mesh_wall.cpp only
 };
 
 // The axis-aligned box around `body` (body frame) placed at `pose`: the box of

@@ -290,7 +290,8 @@ class Simulation {
   void prefetch_slots(std::uint32_t i) const;
   void add_spills(std::uint32_t lo, std::uint32_t hi);  // into particles [lo, hi)
   // The contacts of particle i with the walls (at most kWallSlots); updates far_walls_.
-  int wall_hits(std::size_t i, WallHit* hits, int* hit_wall);
+  // Inline (contact_forces.cpp only): one call fewer per grain at a wall.
+  inline int wall_hits(std::size_t i, WallHit* hits, int* hit_wall);
   static int matching_slot(const WallSlot* old_slots, int old_count, unsigned used, int wall,
                            const Vec3& normal);
   // One wall contact through Effects::evaluate: adds its force and load; true
@@ -298,8 +299,8 @@ class Simulation {
   bool wall_contact(std::size_t i, const WallHit& hit, int wall, models::Effects::States& state,
                     WallLoad* loads);
   void wall_forces(std::size_t i, WallLoad* loads);
-  void one_wall_contact(std::size_t i, const WallHit& hit, int wall, WallSlot* slots, int old_count,
-                        WallLoad* loads);
+  inline void one_wall_contact(std::size_t i, const WallHit& hit, int wall, WallSlot* slots,
+                               int old_count, WallLoad* loads);
   // The half kick of particle i (kick.hpp), reading the rolling terms the table makes.
   template <bool Cdt, bool TypeA>
   void kick(std::size_t i, double h);
