@@ -344,8 +344,8 @@ void Simulation::add_spills(std::uint32_t lo, std::uint32_t hi) {
   }
 }
 
-// Inline into wall_forces, as one_wall_contact is: a call per grain at a wall and
-// its spills cost more than the walls' arithmetic (docs/performance.md, session 23).
+// Inline into wall_forces, as one_wall_contact is: one call fewer per grain at a
+// wall, 1–2.5 % of the step (docs/performance.md, session 23).
 [[gnu::always_inline]] inline int Simulation::wall_hits(std::size_t i, WallHit* hits,
                                                         int* hit_wall) {
   const double margin = pairs_.max_range();
