@@ -136,6 +136,11 @@ void rows_of(const Batch::A& x, const Batch::A& y, const Batch::A& z, int base, 
 void add_row(Vec3& to, __m256d v) {
   _mm256_mask_storeu_pd(to.data(), 0x7, _mm256_add_pd(_mm256_maskz_loadu_pd(0x7, to.data()), v));
 }
+// Where the shares go: a part's own rows of the store, or its spill buffer.
+struct ShareBases {
+  Vec3 *force, *torque, *rolling;
+  double* resistance;
+};
 __m256d negated(__m256d v) {
   return _mm256_xor_pd(v, _mm256_set1_pd(-0.0));
 }
@@ -261,6 +266,12 @@ void Simulation::pair_forces_batched(int part) {
   // load-add-store per sum, in the same pair order and with the same sums.
   auto add_lanes = [&](auto rolling, auto resistance) {
     constexpr bool r = decltype(rolling)::value, m = decltype(resistance)::value;
+    // The rows' bases and the part's end as locals: the intrinsics' stores may alias
+    // anything, so members and captures would be read again after every add.
+    const ShareBases own{store_.force.data(), store_.torque.data(), store_.rolling_torque.data(),
+                         store_.rolling_resistance.data()};
+    const ShareBases spill{b.force.data(), b.torque.data(), b.rolling.data(), b.resistance.data()};
+    const std::uint32_t end = own_end;
     for (int g = 0; g < filled; g += 8) {
       __m256d f[8], ti[8], tj[8], tau[8], spring[8];
       rows_of(x.fx, x.fy, x.fz, g, f), rows_of(x.tix, x.tiy, x.tiz, g, ti);
@@ -274,12 +285,13 @@ void Simulation::pair_forces_batched(int part) {
         if (!keeps_contact(l, p)) continue;
         _mm256_mask_storeu_pd(std::get<kHertz>(list_.history[p]).spring.data(), 0x7, spring[q]);
         auto share = [&](std::uint32_t i, __m256d fi, __m256d t, __m256d roll, double res) {
-          const bool own = i < own_end;
-          const std::uint32_t k = own ? i : i - own_end;
-          add_row(own ? store_.force[k] : b.force[k], fi);
-          add_row(own ? store_.torque[k] : b.torque[k], t);
-          if constexpr (r) add_row(own ? store_.rolling_torque[k] : b.rolling[k], roll);
-          if constexpr (m) (own ? store_.rolling_resistance[k] : b.resistance[k]) += res;
+          const bool is_own = i < end;
+          const std::uint32_t k = is_own ? i : i - end;
+          const ShareBases& to = is_own ? own : spill;
+          add_row(to.force[k], fi);
+          add_row(to.torque[k], t);
+          if constexpr (r) add_row(to.rolling[k], roll);
+          if constexpr (m) to.resistance[k] += res;
         };
         // Without CDT pairs tau is not set and the rolling argument goes unused.
         share(ia, f[q], ti[q], r ? negated(tau[q]) : f[q], x.res_i[l]);
