@@ -115,8 +115,12 @@ void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int thr
     // Whole blocks per thread, in order: the list does not depend on the thread count.
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto count = static_cast<std::size_t>(omp_get_num_threads());
-    auto& mine = thread_pairs_[t];
-    auto& apart = thread_apart_[t];
+    // Taken out for the build and put back after: each thread's vectors then grow
+    // through its own stack copy, not through headers that share a cache line with
+    // the other threads' (their every push_back had moved that line between cores).
+    Pairs mine, apart;
+    mine.swap(thread_pairs_[t]);
+    apart.swap(thread_apart_[t]);
     mine.clear();
     for (std::size_t b = blocks * t / count; b < blocks * (t + 1) / count; ++b) {
       apart.clear();
@@ -125,6 +129,8 @@ void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int thr
         list_neighbours(store, extra, i, mine, apart);
       mine.insert(mine.end(), apart.begin(), apart.end());
     }
+    thread_pairs_[t].swap(mine);
+    thread_apart_[t].swap(apart);
   }
   std::size_t total = 0;
   for (const auto& t : thread_pairs_) total += t.size();
