@@ -89,13 +89,51 @@ void MeshWall::reset_particles(std::size_t particles, double skin) {
   start_epoch();
 }
 
+void MeshWall::renumber_particles(const ParticleRenumbering& r) {
+  const bool at_rest = twist_.angular.isZero(0.0) && twist_.linear_at_origin.isZero(0.0);
+  const bool limit_outdated = at_rest && epoch_limit_ > kRestingDrift * cache_skin_;
+  if (r.skin != cache_skin_ || !cache_enabled_ || limit_outdated) {
+    // A body come to rest starts an epoch at its tighter limit, as reset does.
+    reset_particles(r.positions.size(), r.skin);
+    return;
+  }
+  renumbered_.resize(r.order.size());
+  for (std::size_t k = 0; k < r.order.size(); ++k) {
+    TriangleCache cache = r.order[k] < cache_.size() ? cache_[r.order[k]] : TriangleCache{};
+    if (cache.far) {
+      if (cache.epoch == epoch_ && keeps_far_claim(cache, r.positions[k], r.radii[k] + r.margin))
+        r.far_bits[k] |= r.bit;
+      else
+        cache = TriangleCache{};
+    }
+    renumbered_[k] = cache;
+  }
+  cache_.swap(renumbered_);
+}
+
+// A far claim made at a gathering (centre c_g, world point x_g, pose P_g) holds
+// through the next list when the new reference x_r lies within half a skin of
+// x_g: the particle then stays within one skin of x_g (the Verlet rule, as in
+// gather's proof). With P the pose now, in the same epoch,
+// |x_r − x_g| = |P⁻¹x_r − P⁻¹x_g| ≤ |c_r − c_g| + |P_g⁻¹x_g − P⁻¹x_g|
+//             ≤ |c_r − c_g| + 2 epoch_limit_.
+// The slack covers the round-off of the distance. The cache must also reach as
+// far as gather's for this particle's search: a cache never answers for a larger
+// grain than it was gathered for (find_for's own test ensures that for the others).
+bool MeshWall::keeps_far_claim(const TriangleCache& cache, const Vec3& reference,
+                               double search) const {
+  if (cache.reach < search + cache_slack_ + far_skins()) return false;
+  const double moved = (pose_.to_body(reference) - cache.centre).norm();
+  return moved + 2.0 * epoch_limit_ + cache_slack_ <= 0.5 * cache_skin_;
+}
+
 // A cache holds the triangles within search + slack + one skin of its centre,
 // as find_for's test requires. An empty one is made `far` when no triangle lies
 // even within far_skins() beyond the search (then its reach is that): at the gathering,
 // centre c_g (body frame, pose P_g, world point x_g); later, at x and pose P,
 // |c − c_g| ≤ |x − x_g| + |P⁻¹x_g − P_g⁻¹x_g|. The first term is ≤ one skin
-// (both within half a skin of the positions at the list rebuild, which also
-// resets the caches); the second ≤ 2 epoch_limit_ (P_g and P each within the
+// (both within half a skin of the positions at the list rebuild; a claim is kept
+// past a rebuild only on keeps_far_claim's condition); the second ≤ 2 epoch_limit_ (P_g and P each within the
 // epoch's limit of its pose, drift_since_epoch, for c_g and points a skin from it
 // within claim_radius_). So no triangle comes within `search` while the epoch lasts.
 void MeshWall::gather(TriangleCache& cache, const Vec3& centre_body, double search) const {

@@ -39,6 +39,10 @@ class MeshWall final : public Wall {
   int find_for(std::size_t particle, const Vec3& centre, double radius, double margin, WallHit* out,
                int max) override;
   void reset_particles(std::size_t particles, double skin) override;
+  // The caches follow their particles; a far cache keeps its claim only where the
+  // new reference lies within half a skin of where it was gathered (proof in
+  // mesh_wall.cpp), and is gathered again otherwise. The epoch goes on.
+  void renumber_particles(const ParticleRenumbering& r) override;
   // An empty cache gathered in this epoch near the body (far_from's proof in mesh_wall.cpp).
   bool far_from(std::size_t particle) const override {
     return particle < cache_.size() && cache_[particle].far && cache_[particle].epoch == epoch_;
@@ -87,7 +91,7 @@ class MeshWall final : public Wall {
     Vec3 bound_centre = Vec3::Zero();
     std::array<std::uint32_t, kCachedTriangles> triangles{};
   };
-  std::vector<TriangleCache> cache_;
+  std::vector<TriangleCache> cache_, renumbered_;  // renumbered_: renumber_particles' scratch
   double cache_skin_ = 0.0;
   double cache_slack_ = 0.0;  // round-off allowance on the reach test
   bool cache_enabled_ = true;
@@ -102,6 +106,7 @@ class MeshWall final : public Wall {
 
   void gather(TriangleCache& cache, const Vec3& centre_body, double search) const;
   double nearest_cached(const TriangleCache& cache) const;
+  bool keeps_far_claim(const TriangleCache& cache, const Vec3& reference, double search) const;
   void start_epoch();
   double drift_since_epoch() const;
   inline int to_hits(std::vector<geometry::SurfaceContact>& contacts, WallHit* out,

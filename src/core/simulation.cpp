@@ -112,6 +112,7 @@ void Simulation::rebuild() {
   const double extra = config_.skin + pairs_.max_range();
   // The history is saved by particle id, so it survives both the removal and the sort.
   carrier_.save(store_, list_);
+  kept_.clear();
   if (outside_pending_) remove_outside();
   grid_.sort(store_, 2.0 * max_radius_ + extra);
   move_wall_slots(grid_.order());
@@ -121,8 +122,24 @@ void Simulation::rebuild() {
   list_valid_ = true;
   partition_.valid = false;
   spheres_valid_ = false;
-  for (auto& w : walls_) w->reset_particles(store_.size(), config_.skin);
+  renumber_walls();
   ++rebuilds_;
+}
+
+// The walls' per-particle state follows the particles through the removal and
+// the sort; the far claims start afresh (they hold for one list), except those a
+// wall keeps for the new list (Wall::renumber_particles).
+void Simulation::renumber_walls() {
+  const std::vector<std::uint32_t>* order = &grid_.order();
+  if (!kept_.empty()) {  // new index k was index order()[k] after the removal
+    wall_order_.resize(order->size());
+    for (std::size_t k = 0; k < order->size(); ++k) wall_order_[k] = kept_[(*order)[k]];
+    order = &wall_order_;
+  }
+  far_walls_.assign(store_.size(), 0);
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    walls_[w]->renumber_particles({*order, store_.position, store_.radius, pairs_.max_range(),
+                                   config_.skin, far_walls_.data(), w < 32 ? 1u << w : 0u});
 }
 
 void Simulation::move_wall_slots(const std::vector<std::uint32_t>& order) {
@@ -150,7 +167,7 @@ void Simulation::remove_outside() {
   if (keep.size() == store_.size()) return;
   store_.reorder(keep);
   move_wall_slots(keep);
-  far_walls_.clear();  // per index; the next force pass starts them afresh
+  kept_ = std::move(keep);  // renumber_walls follows it
 }
 
 }  // namespace wetmix::core

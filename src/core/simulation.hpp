@@ -163,6 +163,9 @@ class Simulation {
   PairList list_;
   HistoryCarrier carrier_;
   std::vector<Vec3> reference_;  // positions at the last rebuild
+  // A rebuild's removal (index k kept index kept_[k]; empty when none was removed)
+  // and the composed order the walls follow (renumber_walls).
+  std::vector<std::uint32_t> kept_, wall_order_;
   // Per particle (x, y, z, R), written by the drift and after every reorder: the
   // pair loop's distance test reads one aligned 32-byte record per particle.
   std::vector<Eigen::Vector4d> spheres_;
@@ -235,6 +238,7 @@ class Simulation {
   // Moves the wall slots with their particles: new index k takes old order[k]
   // (order may be shorter than the particle count: the rest are dropped).
   void move_wall_slots(const std::vector<std::uint32_t>& order);
+  void renumber_walls();  // Wall::renumber_particles after a rebuild's removal and sort
   void partition_pairs();
   void split_kicks();       // partition_.kick_first from the parts' spill ranges
   void phase_one_costs();   // per particle into phase_costs_, for partition_pairs

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace wetmix::core {
 
@@ -16,6 +17,19 @@ struct WallHit {
   Vec3 normal;      // unit, from the wall towards the sphere centre
   double distance;  // centre to surface; overlap = R − distance
   Vec3 point;       // closest point on the wall (world frame)
+};
+
+// A list rebuild's renumbering, for the walls: new index k was old index
+// order[k] (at least the old count for a particle added since), now at
+// positions[k] (the new list's reference) with radii[k]; find_for's margin, the
+// skin, and where to note the far claims that stand (`bit` in far_bits[k]).
+struct ParticleRenumbering {
+  const std::vector<std::uint32_t>& order;
+  const std::vector<Vec3>& positions;
+  const std::vector<double>& radii;
+  double margin, skin;
+  std::uint32_t* far_bits;
+  std::uint32_t bit;
 };
 
 class Wall {
@@ -44,10 +58,16 @@ class Wall {
   // Particle indices changed (the arrays were reordered or grew): forget what
   // find_for kept. `particles` is the new count, `skin` the Verlet skin.
   virtual void reset_particles(std::size_t /*particles*/, double /*skin*/) {}
+  // At a list rebuild (ParticleRenumbering): a wall may keep what find_for learnt
+  // and sets the bit where a far claim still stands for the new list (far_from()'s
+  // conditions, measured from the new reference); by default it starts afresh.
+  virtual void renumber_particles(const ParticleRenumbering& r) {
+    reset_particles(r.positions.size(), r.skin);
+  }
   // True when the last find_for() for `particle` showed that it cannot touch the
   // wall while epoch() keeps its value and the particle stays within half the
-  // skin of where it was at the last reset_particles() (the Verlet list's own
-  // rule): the caller may then skip the particle for this wall.
+  // skin of where it was at the last list rebuild (the Verlet list's own rule):
+  // the caller may then skip the particle for this wall until the next rebuild.
   virtual bool far_from(std::size_t /*particle*/) const { return false; }
   // Changes whenever earlier far_from() answers expire (the wall moved too far).
   virtual std::uint64_t epoch() const { return 0; }
