@@ -132,10 +132,11 @@ bool MeshWall::keeps_far_claim(const TriangleCache& cache, const Vec3& reference
 // even within far_skins() beyond the search (then its reach is that): at the gathering,
 // centre c_g (body frame, pose P_g, world point x_g); later, at x and pose P,
 // |c − c_g| ≤ |x − x_g| + |P⁻¹x_g − P_g⁻¹x_g|. The first term is ≤ one skin
-// (both within half a skin of the positions at the list rebuild; a claim is kept
-// past a rebuild only on keeps_far_claim's condition); the second ≤ 2 epoch_limit_ (P_g and P each within the
-// epoch's limit of its pose, drift_since_epoch, for c_g and points a skin from it
-// within claim_radius_). So no triangle comes within `search` while the epoch lasts.
+// (both within half a skin of the positions at the list rebuild; a claim passes
+// a rebuild only on keeps_far_claim's condition); the second ≤ 2 epoch_limit_
+// (P_g and P each within the epoch's limit of its pose, drift_since_epoch, for
+// c_g and points a skin from it within claim_radius_). So no triangle comes
+// within `search` while the epoch lasts.
 void MeshWall::gather(TriangleCache& cache, const Vec3& centre_body, double search) const {
   thread_local std::vector<std::uint32_t> near;
   const double reach = search + cache_slack_ + cache_skin_;
