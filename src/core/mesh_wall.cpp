@@ -111,20 +111,20 @@ void MeshWall::renumber_particles(const ParticleRenumbering& r) {
   cache_.swap(renumbered_);
 }
 
-// A far claim made at a gathering (centre c_g, world point x_g, pose P_g) holds
-// through the next list when the new reference x_r lies within half a skin of
-// x_g: the particle then stays within one skin of x_g (the Verlet rule, as in
-// gather's proof). With P the pose now, in the same epoch,
-// |x_r − x_g| = |P⁻¹x_r − P⁻¹x_g| ≤ |c_r − c_g| + |P_g⁻¹x_g − P⁻¹x_g|
-//             ≤ |c_r − c_g| + 2 epoch_limit_.
-// The slack covers the round-off of the distance. The cache must also reach as
-// far as gather's for this particle's search: a cache never answers for a larger
-// grain than it was gathered for (find_for's own test ensures that for the others).
+// A far claim made at a gathering (body-frame centre c_g) holds through the next
+// list when the new reference, in the body frame now (c_r = P_r⁻¹x_r), lies within
+// half a skin of c_g. Later, at x (within half a skin of x_r, the Verlet rule) and
+// pose P, both poses in the epoch: |P⁻¹x − P_r⁻¹x_r| ≤ |x − x_r| + |P⁻¹x_r − P_r⁻¹x_r|
+// ≤ skin/2 + 2 epoch_limit_ (drift_since_epoch), so |c − c_g| ≤ skin + 2 epoch_limit_
+// = far_skins(), the reach gather proved empty. The slack covers the round-off of
+// the distance. The cache must also reach as far as gather's for this particle's
+// search: a cache never answers for a larger grain than it was gathered for
+// (find_for's own test ensures that for its other answers).
 bool MeshWall::keeps_far_claim(const TriangleCache& cache, const Vec3& reference,
                                double search) const {
   if (cache.reach < search + cache_slack_ + far_skins()) return false;
   const double moved = (pose_.to_body(reference) - cache.centre).norm();
-  return moved + 2.0 * epoch_limit_ + cache_slack_ <= 0.5 * cache_skin_;
+  return moved + cache_slack_ <= 0.5 * cache_skin_;
 }
 
 // A cache holds the triangles within search + slack + one skin of its centre,

@@ -40,8 +40,9 @@ class MeshWall final : public Wall {
                int max) override;
   void reset_particles(std::size_t particles, double skin) override;
   // The caches follow their particles; a far cache keeps its claim only where the
-  // new reference lies within half a skin of where it was gathered (proof in
-  // mesh_wall.cpp), and is gathered again otherwise. The epoch goes on.
+  // new reference lies, in the body frame, within half a skin of where it was
+  // gathered (proof in mesh_wall.cpp), and is gathered again otherwise. The epoch
+  // goes on.
   void renumber_particles(const ParticleRenumbering& r) override;
   // An empty cache gathered in this epoch near the body (far_from's proof in mesh_wall.cpp).
   bool far_from(std::size_t particle) const override {

@@ -215,28 +215,36 @@ TEST(MeshWallTriangleCache, FarClaimPassesARebuildOnlyWithinHalfASkin) {
   EXPECT_EQ(kept, (std::vector<bool>{true, false, false}));
 }
 
-// A body that moves allows two skins of its own drift in an epoch: no far claim
-// of it passes a rebuild (the grain is asked again, and claimed afresh).
-TEST(MeshWallTriangleCache, FarClaimsOfAMovingBodyDoNotPassARebuild) {
-  const double skin = 0.0015, r = kSandRadius;
+// A moving body's claim passes a rebuild while the grain, in the body's frame,
+// lies within half a skin of where it was asked: a grain 3.5 skins clear of a
+// plate that rises (the grain still) is claimed, kept after the plate rose 0.4
+// skin, dropped after 0.9 (both within the epoch's skin of drift).
+TEST(MeshWallTriangleCache, FarClaimOfAMovingBodyPassesWithinHalfASkinOfItsFrame) {
+  const double skin = 0.0015, r = kSandRadius, speed = 1e-3;
   geometry::MotionTimeline motion;
-  motion.add(geometry::Translate{.velocity = Vec3(0.0, 0.0, 1e-3)});
+  motion.add(geometry::Translate{.velocity = Vec3(0.0, 0.0, speed)});
   auto wall = mesh_wall(square_plate(0.05, 4), motion);
   wall->update(0.1);
   wall->reset_particles(1, skin);
   core::WallHit hits[4];
-  const Vec3 x(0.001, 0.002, 1e-4 + r + 3.5 * skin);
+  const Vec3 x(0.001, 0.002, 0.1 * speed + r + 3.5 * skin);
   ASSERT_EQ(wall->find_for(0, x, r, 0.0, hits, 4), 0);
   ASSERT_TRUE(wall->far_from(0));
-  std::uint32_t far = 0;
+  const std::uint64_t epoch = wall->epoch();
   const std::vector<std::uint32_t> same{0};
   const std::vector<Vec3> at{x};
   const std::vector<double> radii{r};
-  wall->renumber_particles({same, at, radii, 0.0, skin, &far, 1u});
-  EXPECT_EQ(far, 0u);
-  EXPECT_FALSE(wall->far_from(0));
+  for (const double rise : {0.4, 0.9}) {
+    wall->update(0.1 + rise * skin / speed);
+    ASSERT_EQ(wall->epoch(), epoch) << rise;
+    std::uint32_t far = 0;
+    wall->renumber_particles({same, at, radii, 0.0, skin, &far, 1u});
+    EXPECT_EQ(far != 0, rise < 0.5) << rise;
+    EXPECT_EQ(wall->far_from(0), rise < 0.5) << rise;
+  }
+  // Asked afresh, 2.6 skins clear: no contact, and too near for a moving body's claim.
   EXPECT_EQ(wall->find_for(0, x, r, 0.0, hits, 4), 0);
-  EXPECT_TRUE(wall->far_from(0));
+  EXPECT_FALSE(wall->far_from(0));
 }
 
 // The caches follow their particles through a renumbering: after two grains
