@@ -98,7 +98,10 @@ void MeshWall::renumber_particles(const ParticleRenumbering& r) {
     return;
   }
   renumbered_.resize(r.order.size());
-  for (std::size_t k = 0; k < r.order.size(); ++k) {
+  const auto n = static_cast<std::ptrdiff_t>(r.order.size());
+  // Each k is written by one thread (far_bits too: the walls take turns).
+#pragma omp parallel for num_threads(r.threads) schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
     TriangleCache cache = r.order[k] < cache_.size() ? cache_[r.order[k]] : TriangleCache{};
     if (cache.far) {
       if (cache.epoch == epoch_ && keeps_far_claim(cache, r.positions[k], r.radii[k] + r.margin))

@@ -139,13 +139,16 @@ void Simulation::renumber_walls() {
   far_walls_.assign(store_.size(), 0);
   for (std::size_t w = 0; w < walls_.size(); ++w)
     walls_[w]->renumber_particles({*order, store_.position, store_.radius, pairs_.max_range(),
-                                   config_.skin, far_walls_.data(), w < 32 ? 1u << w : 0u});
+                                   config_.skin, far_walls_.data(), w < 32 ? 1u << w : 0u,
+                                   config_.threads});
 }
 
 void Simulation::move_wall_slots(const std::vector<std::uint32_t>& order) {
   slots_next_.resize(order.size() * kWallSlots);
   slot_count_next_.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
+  const auto n = static_cast<std::ptrdiff_t>(order.size());
+#pragma omp parallel for num_threads(config_.threads) schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
     std::copy_n(slots_.begin() + order[k] * kWallSlots, kWallSlots,
                 slots_next_.begin() + k * kWallSlots);
     slot_count_next_[k] = slot_count_[order[k]];

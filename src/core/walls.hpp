@@ -22,7 +22,7 @@ struct WallHit {
 // A list rebuild's renumbering, for the walls: new index k was old index
 // order[k] (at least the old count for a particle added since), now at
 // positions[k] (the new list's reference) with radii[k]; find_for's margin, the
-// skin, and where to note the far claims that stand (`bit` in far_bits[k]).
+// skin, where to note the far claims that stand (`bit` in far_bits[k]), threads.
 struct ParticleRenumbering {
   const std::vector<std::uint32_t>& order;
   const std::vector<Vec3>& positions;
@@ -30,6 +30,7 @@ struct ParticleRenumbering {
   double margin, skin;
   std::uint32_t* far_bits;
   std::uint32_t bit;
+  int threads;  // the walls may share the work out
 };
 
 class Wall {
