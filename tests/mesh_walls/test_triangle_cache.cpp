@@ -184,6 +184,17 @@ TEST(MeshWallTriangleCache, FarClaimOfABodyAtRestEndsWhenItMoves) {
   EXPECT_FALSE(claimed);  // a claim still standing would have skipped that contact
 }
 
+// A plate at rest (z = 0) that has called sand grain 0, at x, far.
+std::unique_ptr<core::MeshWall> plate_at_rest_claiming(const Vec3& x, double skin) {
+  auto wall = mesh_wall(square_plate(0.05, 4));
+  wall->update(0.0);
+  wall->reset_particles(1, skin);
+  core::WallHit hits[4];
+  EXPECT_EQ(wall->find_for(0, x, kSandRadius, 0.0, hits, 4), 0);
+  EXPECT_TRUE(wall->far_from(0));
+  return wall;
+}
+
 // A far claim passes a rebuild only while the new reference lies within half a
 // skin of where it was gathered: a grain 1.2 skins clear of a plate at rest,
 // called far, sinks 0.49 skin in every list (within the Verlet rule). Whenever
@@ -191,13 +202,8 @@ TEST(MeshWallTriangleCache, FarClaimOfABodyAtRestEndsWhenItMoves) {
 // list (it may move half a skin more); the third list would reach the plate.
 TEST(MeshWallTriangleCache, FarClaimPassesARebuildOnlyWithinHalfASkin) {
   const double skin = 0.0015, r = kSandRadius;
-  auto wall = mesh_wall(square_plate(0.05, 4));
-  wall->update(0.0);
-  wall->reset_particles(1, skin);
-  core::WallHit hits[4];
   Vec3 x(0.001, 0.002, r + 1.2 * skin);
-  ASSERT_EQ(wall->find_for(0, x, r, 0.0, hits, 4), 0);
-  ASSERT_TRUE(wall->far_from(0));
+  const auto wall = plate_at_rest_claiming(x, skin);
   const std::vector<std::uint32_t> same{0};
   const std::vector<double> radii{r};
   std::vector<bool> kept;
@@ -284,13 +290,8 @@ TEST(MeshWallTriangleCache, CachesFollowTheirParticles) {
 // grain does not pass to a larger grain renumbered onto its index.
 TEST(MeshWallTriangleCache, FarClaimDoesNotPassToALargerGrain) {
   const double skin = 0.0015, r = kSandRadius;
-  auto wall = mesh_wall(square_plate(0.05, 4));
-  wall->update(0.0);
-  wall->reset_particles(1, skin);
-  core::WallHit hits[4];
   const Vec3 x(0.001, 0.002, r + 1.2 * skin);
-  ASSERT_EQ(wall->find_for(0, x, r, 0.0, hits, 4), 0);
-  ASSERT_TRUE(wall->far_from(0));
+  const auto wall = plate_at_rest_claiming(x, skin);
   const std::vector<std::uint32_t> same{0};
   const std::vector<Vec3> at{x};
   for (const double radius : {r, 1.3 * r}) {
