@@ -105,6 +105,7 @@ void Simulation::partition_pairs() {
     b.resistance.resize(spill);
   }
   split_kicks();
+  busy_valid_ = false;  // new part ranges (after a rebuild or a resume)
   pt.valid = true;
 }
 
@@ -188,6 +189,7 @@ void Simulation::forces_and_kick(double h) {
 #endif
     });
   }
+  busy_valid_ = !walls_.empty();  // each part's list now holds its busy grains
   for (auto& l : wall_loads_) l = WallLoad{};
   for (const auto& b : buffers_)
     for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -202,32 +204,37 @@ void Simulation::part_wall_forces(int part) {
   auto& loads = buffers_[part].walls;  // a line per wall (WallLoad): no false sharing
   if (walls_.empty()) return;
   std::fill(loads.begin(), loads.end(), WallLoad{});
-  const std::uint32_t end = partition_.first_index[part + 1];
+  const std::uint32_t first = partition_.first_index[part], end = partition_.first_index[part + 1];
   // A grain every wall has proven far from (far_walls_, walls 0–31 only) and
   // without slots to clear has nothing to do here: most grains of a mixer. Which
-  // grains do is found for 64 at a time without branches (they lie scattered
-  // along the index: a branch per grain mispredicted), then they are done in order.
+  // grains do is found without branches (they lie scattered along the index: a
+  // branch per grain mispredicted), then they are done in order. Only these can
+  // have wall work at the next pass too, while busy_valid_ holds.
   const auto wall_count = static_cast<std::uint32_t>(walls_.size());
   const bool may_skip = wall_count <= 32;
   const std::uint32_t all_far = wall_count >= 32 ? ~0u : (1u << wall_count) - 1u;
+  auto busy = [&](std::uint32_t i) {
+    return !may_skip | (far_walls_[i] != all_far) | (slot_count_[i] != 0);
+  };
+  std::uint32_t* list = busy_.data() + first;
+  std::uint32_t count = busy_count_[part];
+  if (!busy_valid_) {
+    count = 0;
+    for (std::uint32_t i = first; i < end; ++i) list[count] = i, count += busy(i);
+  }
   // A grain at a wall reads its used slots (104 bytes each, mostly not in cache;
   // their copy was 60 % of wall_forces with only the first line asked for): all
-  // of their lines are asked for a few grains at walls ahead.
-  constexpr std::uint32_t kChunk = 64, ahead = 4;
-  std::uint32_t busy[kChunk];
-  for (std::uint32_t first = partition_.first_index[part]; first < end; first += kChunk) {
-    const std::uint32_t n = std::min(kChunk, end - first);
-    std::uint32_t count = 0;
-    for (std::uint32_t k = 0; k < n; ++k) {
-      const std::uint32_t i = first + k;
-      busy[count] = i;
-      count += !may_skip | (far_walls_[i] != all_far) | (slot_count_[i] != 0);
-    }
-    for (std::uint32_t q = 0; q < count; ++q) {
-      if (q + ahead < count && slot_count_[busy[q + ahead]] > 0) prefetch_slots(busy[q + ahead]);
-      wall_forces(busy[q], loads.data());
-    }
+  // of their lines are asked for a few grains at walls ahead. The list is
+  // compacted in place to the grains still busy (kept ≤ q: unread entries stay).
+  constexpr std::uint32_t ahead = 4;
+  std::uint32_t kept = 0;
+  for (std::uint32_t q = 0; q < count; ++q) {
+    if (q + ahead < count && slot_count_[list[q + ahead]] > 0) prefetch_slots(list[q + ahead]);
+    const std::uint32_t i = list[q];
+    wall_forces(i, loads.data());
+    list[kept] = i, kept += busy(i);
   }
+  busy_count_[part] = kept;
 }
 
 void Simulation::prefetch_slots(std::uint32_t i) const {
@@ -239,7 +246,13 @@ void Simulation::prefetch_slots(std::uint32_t i) const {
 
 void Simulation::expire_far_walls() {
   const std::size_t n = store_.size();
-  if (far_walls_.size() != n) far_walls_.assign(n, 0);  // grows with the particles only
+  // These grow with the particles only.
+  if (far_walls_.size() != n || busy_.size() != n || busy_count_.size() != buffers_.size()) {
+    far_walls_.assign(n, 0);
+    busy_.resize(n, 0);
+    busy_count_.assign(buffers_.size(), 0);
+    busy_valid_ = false;
+  }
   wall_epochs_.resize(walls_.size(), ~std::uint64_t{0});
   std::uint32_t expired = 0;
   for (std::size_t w = 0; w < walls_.size() && w < 32; ++w) {
@@ -248,6 +261,7 @@ void Simulation::expire_far_walls() {
     wall_epochs_[w] = e;
   }
   if (expired == 0) return;
+  busy_valid_ = false;
   for (auto& bits : far_walls_) bits &= ~expired;
 }
 

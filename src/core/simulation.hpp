@@ -182,6 +182,12 @@ class Simulation {
   // in the wall's epoch wall_epochs_[w]; such walls are skipped (walls 0–31).
   std::vector<std::uint32_t> far_walls_;
   std::vector<std::uint64_t> wall_epochs_;
+  // Per part, in its own index range of busy_, the grains with wall work at the
+  // last force pass, in index order (busy_count_ of them): while no far claim has
+  // expired and the indices stand (busy_valid_), no other grain can have any, so
+  // the next pass walks this list instead of every grain (part_wall_forces).
+  std::vector<std::uint32_t> busy_, busy_count_;
+  bool busy_valid_ = false;
   bool list_valid_ = false;
   bool forces_ready_ = false;           // the initial state's forces are evaluated
   bool outside_pending_ = false;        // the drift moved a particle out (remove_outside)
