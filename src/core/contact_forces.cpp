@@ -246,9 +246,9 @@ void Simulation::prefetch_slots(std::uint32_t i) const {
 
 void Simulation::expire_far_walls() {
   const std::size_t n = store_.size();
-  // These grow with the particles only.
-  if (far_walls_.size() != n || busy_.size() != n || busy_count_.size() != buffers_.size()) {
-    far_walls_.assign(n, 0);
+  // These grow with the particles only; cleared bits make grains busy again.
+  if (far_walls_.size() != n) far_walls_.assign(n, 0), busy_valid_ = false;
+  if (busy_.size() != n || busy_count_.size() != buffers_.size()) {
     busy_.resize(n, 0);
     busy_count_.assign(buffers_.size(), 0);
     busy_valid_ = false;

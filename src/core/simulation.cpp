@@ -76,7 +76,6 @@ void Simulation::refresh_spheres() {
 }
 
 void Simulation::count_used_slots() {
-  busy_valid_ = false;
   slot_count_.assign(store_.size(), 0);
   for (std::size_t i = 0; i < store_.size(); ++i)
     while (slot_count_[i] < kWallSlots && slots_[i * kWallSlots + slot_count_[i]].wall >= 0)
@@ -138,7 +137,6 @@ void Simulation::renumber_walls() {
     order = &wall_order_;
   }
   far_walls_.assign(store_.size(), 0);
-  busy_valid_ = false;
   for (std::size_t w = 0; w < walls_.size(); ++w)
     walls_[w]->renumber_particles({*order, store_.position, store_.radius, pairs_.max_range(),
                                    config_.skin, far_walls_.data(), w < 32 ? 1u << w : 0u,
