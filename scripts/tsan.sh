@@ -14,7 +14,7 @@ archer=/usr/lib/llvm-14/lib/libarcher.so
 [[ -f $archer ]] || { echo "tsan: $archer missing (package libomp-14-dev)" >&2; exit 2; }
 tests=(tests/verification/test_verification_invariants tests/mesh_walls/test_mesh_walls
   tests/verification/test_verification_neighbor_list tests/verification/test_verification_insertion
-  tests/io/io_checkpoint_tests)
+  tests/io/io_checkpoint_tests tests/verification/test_verification_fused_steps)
 mkdir -p "$build"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DWETMIX_TSAN=ON -DWETMIX_MPI=OFF \

@@ -104,6 +104,24 @@ void Simulation::partition_pairs() {
     b.rolling.resize(spill);
     b.resistance.resize(spill);
   }
+  pt.block_pair.clear();
+  if (sorted) {
+    const std::size_t blocks = (n + PairList::kBlock - 1) / PairList::kBlock;
+    pt.block_pair.assign(blocks + 1, count);
+    std::size_t p = 0;
+    for (std::size_t block = 0; block <= blocks; ++block) {
+      while (p < count && PairList::block_of(pairs[p]) < block) ++p;
+      pt.block_pair[block] = p;
+    }
+  }
+  // Spills from part u cover [first_index[u+1], spill_end[u]): within part t the
+  // lowest particles, up to the largest spill_end of the parts before it.
+  pt.drift_first.assign(parts, 0);
+  std::uint32_t reach = 0;
+  for (int t = 0; t < parts; ++t) {
+    pt.drift_first[t] = std::clamp(reach, pt.first_index[t], pt.first_index[t + 1]);
+    reach = std::max(reach, pt.spill_end[t]);
+  }
   split_kicks();
   busy_valid_ = false;  // new part ranges (after a rebuild or a resume)
   pt.valid = true;
@@ -145,49 +163,40 @@ std::array<std::uint32_t, 2> Simulation::kick_range(int thread, int threads) con
           static_cast<std::uint32_t>(std::uint64_t{n} * (thread + 1) / threads)};
 }
 
-void Simulation::forces_and_kick(double h) {
+void Simulation::forces_and_kick(double h, double drift_h) {
   if (!partition_.valid) partition_pairs();
   if (!spheres_valid_) refresh_spheres();
   expire_far_walls();
   const int parts = config_.threads;
+  // The fused pass needs the list in block order (the segments' pair ranges).
+  const bool fused = drift_h > 0.0 && !partition_.block_pair.empty();
+  if (fused) tallies_.assign(parts, DriftTally{});  // allocates at the first step only
   int bad = 0;
 #pragma omp parallel num_threads(parts) reduction(| : bad)
   {
     const int thread = omp_get_thread_num(), stride = omp_get_num_threads();
     // Phase 1, per part: its pairs, then the wall contacts of its own particles
-    // (both write only the part's particles and its spill buffer).
+    // (both write only the part's particles and its spill buffer), a segment at a
+    // time; in the fused pass each segment's complete particles are then drifted.
     for (int t = thread; t < parts; t += stride) {
       clear_own_forces(t);
-      if (batchable_)
-        pair_forces_batched(t);
-      else
-        pair_forces(t);
-      part_wall_forces(t);
+      part_forces(t, fused ? drift_h : 0.0, fused ? &tallies_[thread] : nullptr);
     }
 #pragma omp barrier
-    // Phase 2, per thread a range of equal kicks plus spilled shares
-    // (split_kicks; equal counts if the runtime gave fewer threads than parts):
-    // the spilled shares, then the closing half kick. Each particle is written
-    // by one thread only; the parts are all complete.
-    // Not a structured binding: clang before 16 cannot capture one in a lambda.
-    const std::array<std::uint32_t, 2> range = kick_range(thread, stride);
-    const std::uint32_t lo = range[0], hi = range[1];
-    add_spills(lo, hi);
-    const StateFilter filter = state_filter();
-    with_rolling_terms([&](auto cdt, auto type_a) {
-      constexpr bool c = decltype(cdt)::value, a = decltype(type_a)::value;
-#if defined(__AVX512F__)
-      // Eight at a time, as every kick of this build (kick_lanes.hpp).
-      for (std::uint32_t i = lo; i < hi && h > 0.0; i += 8)
-        bad |=
-            !kick_lanes<c, a>(i, static_cast<int>(std::min<std::uint32_t>(8, hi - i)), h, filter);
-#else
-      for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {
-        kick<c, a>(i, h);
-        bad |= !filter.ok(store_.position[i], store_.velocity[i], store_.omega[i]);
+    if (fused) {
+      // Phase 2 of the fused pass: the particles that received spills, split
+      // between the threads (each particle's spills in the order of the parts).
+      for (int t = 1; t < parts; ++t) {
+        const std::uint32_t lo = partition_.first_index[t], hi = partition_.drift_first[t];
+        const auto a = static_cast<std::uint32_t>(lo + std::uint64_t{hi - lo} * thread / stride);
+        const auto b =
+            static_cast<std::uint32_t>(lo + std::uint64_t{hi - lo} * (thread + 1) / stride);
+        add_spills(a, b);
+        close_and_drift(a, b, drift_h, tallies_[thread]);
       }
-#endif
-    });
+    } else {
+      closing_kicks(thread, stride, h, bad);
+    }
   }
   busy_valid_ = !walls_.empty();  // each part's list now holds its busy grains
   for (auto& l : wall_loads_) l = WallLoad{};
@@ -198,43 +207,111 @@ void Simulation::forces_and_kick(double h) {
     }
   forces_cleared_ = false;
   if (bad) check_state();
+  if (fused) {
+    closing_pending_ = false;
+    drift_moved_ = drift_outcome();
+    drift_done_ = true;
+  }
 }
 
-void Simulation::part_wall_forces(int part) {
+// Phase 2 of the unfused pass, per thread a range of equal kicks plus spilled
+// shares (split_kicks; equal counts if the runtime gave fewer threads than parts):
+// the spilled shares, then the closing half kick (h > 0). Each particle is
+// written by one thread only; the parts are all complete.
+void Simulation::closing_kicks(int thread, int stride, double h, int& bad) {
+  // Not a structured binding: clang before 16 cannot capture one in a lambda.
+  const std::array<std::uint32_t, 2> range = kick_range(thread, stride);
+  const std::uint32_t lo = range[0], hi = range[1];
+  add_spills(lo, hi);
+  const StateFilter filter = state_filter();
+  with_rolling_terms([&](auto cdt, auto type_a) {
+    constexpr bool c = decltype(cdt)::value, a = decltype(type_a)::value;
+#if defined(__AVX512F__)
+    // Eight at a time, as every kick of this build (kick_lanes.hpp).
+    for (std::uint32_t i = lo; i < hi && h > 0.0; i += 8)
+      bad |= !kick_lanes<c, a>(i, static_cast<int>(std::min<std::uint32_t>(8, hi - i)), h, filter);
+#else
+    for (std::uint32_t i = lo; i < hi && h > 0.0; ++i) {
+      kick<c, a>(i, h);
+      bad |= !filter.ok(store_.position[i], store_.velocity[i], store_.omega[i]);
+    }
+#endif
+  });
+}
+
+void Simulation::part_forces(int part, double drift_h, DriftTally* tally) {
+  const auto& pt = partition_;
+  const std::uint32_t first = pt.first_index[part], end = pt.first_index[part + 1];
+  WallCursor walls = start_wall_pass(part);
+  auto pairs = [&](std::size_t from, std::size_t to) {
+    if (batchable_)
+      pair_forces_batched(part, from, to);
+    else
+      pair_forces(part, from, to);
+  };
+  if (drift_h <= 0.0) {
+    pairs(pt.first_pair[part], pt.first_pair[part + 1]);
+    wall_pass_until(part, end, walls);
+  } else {
+    // A particle's force is complete once the pairs of its block and all before
+    // (every pair is listed under its lower index) and its walls are done; it is
+    // then drifted while its lines are in cache, unless spills still come to it.
+    std::size_t from = pt.first_pair[part];
+    for (std::uint32_t lo = first; lo < end; lo += kSegment) {
+      const std::uint32_t hi = std::min(end, lo + kSegment);
+      const std::size_t to =
+          hi == end ? pt.first_pair[part + 1] : pt.block_pair[hi / PairList::kBlock];
+      pairs(from, to);
+      wall_pass_until(part, hi, walls);
+      close_and_drift(std::max(lo, pt.drift_first[part]), hi, drift_h, *tally);
+      from = to;
+    }
+  }
+  if (!walls_.empty()) busy_count_[part] = walls.kept;
+}
+
+bool Simulation::wall_busy(std::uint32_t i) const {
+  // A grain every wall has proven far from (far_walls_, walls 0–31 only) and
+  // without slots to clear has nothing to do in the wall pass: most grains of a mixer.
+  const auto wall_count = static_cast<std::uint32_t>(walls_.size());
+  const std::uint32_t all_far = wall_count >= 32 ? ~0u : (1u << wall_count) - 1u;
+  return (wall_count > 32) | (far_walls_[i] != all_far) | (slot_count_[i] != 0);
+}
+
+Simulation::WallCursor Simulation::start_wall_pass(int part) {
+  WallCursor c;
+  if (walls_.empty()) return c;
   auto& loads = buffers_[part].walls;  // a line per wall (WallLoad): no false sharing
-  if (walls_.empty()) return;
   std::fill(loads.begin(), loads.end(), WallLoad{});
   const std::uint32_t first = partition_.first_index[part], end = partition_.first_index[part + 1];
-  // A grain every wall has proven far from (far_walls_, walls 0–31 only) and
-  // without slots to clear has nothing to do here: most grains of a mixer. Which
-  // grains do is found without branches (they lie scattered along the index: a
-  // branch per grain mispredicted), then they are done in order. Only these can
-  // have wall work at the next pass too, while busy_valid_ holds.
-  const auto wall_count = static_cast<std::uint32_t>(walls_.size());
-  const bool may_skip = wall_count <= 32;
-  const std::uint32_t all_far = wall_count >= 32 ? ~0u : (1u << wall_count) - 1u;
-  auto busy = [&](std::uint32_t i) {
-    return !may_skip | (far_walls_[i] != all_far) | (slot_count_[i] != 0);
-  };
-  std::uint32_t* list = busy_.data() + first;
-  std::uint32_t count = busy_count_[part];
+  // Which grains are busy is found without branches (they lie scattered along the
+  // index: a branch per grain mispredicted); they are then done in order. Only
+  // these can have wall work at the next pass too, while busy_valid_ holds.
+  c.list = busy_.data() + first;
+  c.count = busy_count_[part];
   if (!busy_valid_) {
-    count = 0;
-    for (std::uint32_t i = first; i < end; ++i) list[count] = i, count += busy(i);
+    c.count = 0;
+    for (std::uint32_t i = first; i < end; ++i) c.list[c.count] = i, c.count += wall_busy(i);
   }
+  return c;
+}
+
+void Simulation::wall_pass_until(int part, std::uint32_t hi, WallCursor& c) {
+  WallLoad* loads = buffers_[part].walls.data();
   // A grain at a wall reads its used slots (104 bytes each, mostly not in cache;
   // their copy was 60 % of wall_forces with only the first line asked for): all
   // of their lines are asked for a few grains at walls ahead. The list is
-  // compacted in place to the grains still busy (kept ≤ q: unread entries stay).
+  // compacted in place to the grains still busy (kept ≤ next: unread entries stay).
   constexpr std::uint32_t ahead = 4;
-  std::uint32_t kept = 0;
-  for (std::uint32_t q = 0; q < count; ++q) {
-    if (q + ahead < count && slot_count_[list[q + ahead]] > 0) prefetch_slots(list[q + ahead]);
-    const std::uint32_t i = list[q];
-    wall_forces(i, loads.data());
-    list[kept] = i, kept += busy(i);
+  std::uint32_t q = c.next, kept = c.kept;
+  for (; q < c.count && c.list[q] < hi; ++q) {
+    if (q + ahead < c.count && slot_count_[c.list[q + ahead]] > 0)
+      prefetch_slots(c.list[q + ahead]);
+    const std::uint32_t i = c.list[q];
+    wall_forces(i, loads);
+    c.list[kept] = i, kept += wall_busy(i);
   }
-  busy_count_[part] = kept;
+  c.next = q, c.kept = kept;
 }
 
 void Simulation::prefetch_slots(std::uint32_t i) const {
@@ -281,7 +358,7 @@ void Simulation::clear_own_forces(int part) {
   std::fill(b.resistance.begin(), b.resistance.end(), 0.0);
 }
 
-void Simulation::pair_forces(int part) {
+void Simulation::pair_forces(int part, std::size_t begin, std::size_t end) {
   const double dt = config_.dt;
   constexpr models::EffectMask gap_mask = Effects::gap_mask();
   auto& s = store_;
@@ -290,7 +367,7 @@ void Simulation::pair_forces(int part) {
   // Without gap effects a pair interacts only when touching: the distance test
   // needs no material lookup.
   const bool gaps = pairs_.max_range() > 0.0;
-  for (std::size_t p = partition_.first_pair[part]; p < partition_.first_pair[part + 1]; ++p) {
+  for (std::size_t p = begin; p < end; ++p) {
     const auto [ia, ib] = list_.pairs[p];
     const Eigen::Vector4d& sa = spheres_[ia];
     const Eigen::Vector4d& sb = spheres_[ib];

@@ -243,7 +243,7 @@ void Simulation::prepare_batch() {
     }
 }
 
-void Simulation::pair_forces_batched(int part) {
+void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size_t pair_end) {
   auto& b = buffers_[part];
   const std::uint32_t own_end = partition_.first_index[part + 1];
   const auto& s = store_;
@@ -337,9 +337,8 @@ void Simulation::pair_forces_batched(int part) {
   };
   // A chunk's distance tests first (ChunkTest), then the lanes in pair order.
   ChunkTest chunk;
-  const std::size_t end = partition_.first_pair[part + 1];
-  for (std::size_t first = partition_.first_pair[part]; first < end; first += ChunkTest::kSize) {
-    chunk.run(list_, spheres_.data(), first, std::min(ChunkTest::kSize, end - first));
+  for (std::size_t first = pair_begin; first < pair_end; first += ChunkTest::kSize) {
+    chunk.run(list_, spheres_.data(), first, std::min(ChunkTest::kSize, pair_end - first));
     const std::uint32_t nd = chunk.dropped_count, nt = chunk.touching_count;
     const std::uint32_t *dropped = chunk.dropped, *touching = chunk.touching;
     for (std::uint32_t q = 0; q < nd; ++q) {

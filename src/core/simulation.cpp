@@ -66,6 +66,7 @@ void Simulation::resume_at(double time, std::uint64_t steps) {
   spheres_valid_ = false;
   forces_ready_ = true;
   closing_pending_ = false;  // a checkpoint holds a closed step
+  drift_done_ = false;
 }
 
 void Simulation::refresh_spheres() {

@@ -191,9 +191,12 @@ class Simulation {
   std::vector<std::uint32_t> busy_, busy_count_;
   bool busy_valid_ = false;
   bool list_valid_ = false;
-  bool forces_ready_ = false;           // the initial state's forces are evaluated
-  bool outside_pending_ = false;        // the drift moved a particle out (remove_outside)
-  bool closing_pending_ = false;        // the last step's closing half kick is still to do
+  bool forces_ready_ = false;     // the initial state's forces are evaluated
+  bool outside_pending_ = false;  // the drift moved a particle out (remove_outside)
+  bool closing_pending_ = false;  // the last step's closing half kick is still to do
+  // The last force pass also did the next step's kicks and drift (forces_and_kick's
+  // fused pass, within run() only); drift_moved_ is what that drift found.
+  bool drift_done_ = false, drift_moved_ = false;
   std::vector<std::uint64_t> removed_;  // per material
 
   // The work of one step split into `threads` parts: part t owns the particle
@@ -212,6 +215,12 @@ class Simulation {
     // kick_first[t+1]), equal counts of kicks plus spilled shares (split_kicks).
     std::vector<std::uint32_t> kick_first;
     std::vector<std::size_t> first_pair;
+    // Per block of PairList::kBlock lower indices, its first pair (blocks + 1
+    // entries; empty when the list is not in block order): the fused pass's cuts.
+    std::vector<std::size_t> block_pair;
+    // Per part, the first particle whose force is complete after its own part's
+    // loops: [first_index[t], drift_first[t]) also receives earlier parts' spills.
+    std::vector<std::uint32_t> drift_first;
     bool valid = false;
   };
   struct ThreadBuffers {
@@ -251,9 +260,14 @@ class Simulation {
   void split_kicks();       // partition_.kick_first from the parts' spill ranges
   void phase_one_costs();   // per particle into phase_costs_, for partition_pairs
   void expire_far_walls();  // clears the bits of walls whose epoch changed
-  // Forces at the current positions, then (h > 0) the closing half kick; throws
+  // Forces at the current positions, then (h > 0) the closing half kick, or
+  // (drift_h > 0) the fused pass: each particle's closing and next opening half
+  // kick and its drift as soon as its force is complete (drift_done_); throws
   // InstabilityError when a particle's state went wrong.
-  void forces_and_kick(double h);
+  void forces_and_kick(double h, double drift_h = 0.0);
+  // The tallies of a drift into moved (returned), outside_pending_; throws for
+  // the lowest rejected particle.
+  bool drift_outcome();
   // One step; with close false its closing half kick is left to the next step's
   // opening pass (closing_pending_).
   void advance(bool close);
@@ -269,14 +283,22 @@ class Simulation {
     Vec3 position, velocity, omega;  // the rejected grain's state after the closing kick
   };
   std::vector<DriftTally> tallies_;  // per thread
+  // Part `part`'s pairs and wall contacts, in segments of kSegment particles each
+  // followed by the fused drift (drift_h > 0) of those whose force is complete
+  // (512–2048 measured alike, 64 and 128 slower: docs/performance.md, session 25).
+  void part_forces(int part, double drift_h, DriftTally* tally);
+  static constexpr std::uint32_t kSegment = 1024;
   template <bool Close, bool Cdt, bool TypeA>
   void drift_range(std::uint32_t lo, std::uint32_t hi, double h, DriftTally& tally);
   void note_rejected(std::uint32_t i, DriftTally& tally) const;
+  // drift_range with the pending closing kick, for the rolling terms of the table.
+  void close_and_drift(std::uint32_t lo, std::uint32_t hi, double h, DriftTally& tally);
   // The particles [lo, hi) thread `thread` of `threads` kicks: the closing kick's
   // split (split_kicks) when it fits, else equal counts.
   std::array<std::uint32_t, 2> kick_range(int thread, int threads) const;
   void clear_own_forces(int part);
-  void pair_forces(int part);
+  void closing_kicks(int thread, int threads, double h, int& bad);  // the unfused phase 2
+  void pair_forces(int part, std::size_t begin, std::size_t end);   // pairs [begin, end)
   // One particle's share of a pair: its own part writes the arrays, a later
   // part's particle goes to the part's spill buffer.
   template <bool Rolling = true, bool Resistance = true>
@@ -295,9 +317,18 @@ class Simulation {
     }
   }
   // The same for tables whose every pair the SIMD batch covers (pair_batch.cpp).
-  void pair_forces_batched(int part);
+  void pair_forces_batched(int part, std::size_t begin, std::size_t end);
   void prepare_batch();  // fills batch_constants_ and batchable_ from pairs_
-  void part_wall_forces(int part);
+  // The wall pass of a part walks its busy grains in index order, a segment at a
+  // time: start_wall_pass, then wall_pass_until(hi) for the grains below hi; the
+  // grains kept busy (WallCursor::kept) become busy_count_.
+  struct WallCursor {
+    std::uint32_t* list = nullptr;
+    std::uint32_t count = 0, next = 0, kept = 0;
+  };
+  WallCursor start_wall_pass(int part);
+  void wall_pass_until(int part, std::uint32_t hi, WallCursor& c);
+  bool wall_busy(std::uint32_t i) const;
   // Asks for every cache line of i's used wall slots (i has at least one).
   void prefetch_slots(std::uint32_t i) const;
   void add_spills(std::uint32_t lo, std::uint32_t hi);  // into particles [lo, hi)

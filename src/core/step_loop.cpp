@@ -39,13 +39,16 @@ void Simulation::advance(bool close) {
     forces_ready_ = true;
   }
   const double dt = config_.dt;
-  const bool moved = kick_and_drift(0.5 * dt);
+  // Within run() the last force pass has usually done this step's kicks and drift.
+  const bool moved = drift_done_ ? drift_moved_ : kick_and_drift(0.5 * dt);
+  drift_done_ = false;
   time_ += dt;
   ++steps_;
   for (auto& w : walls_) w->update(time_);
   if (moved || outside_pending_ || !list_valid_ || reference_.size() != store_.size()) rebuild();
-  forces_and_kick(close ? 0.5 * dt : 0.0);
   closing_pending_ = !close;
+  // Not closing: the next step's opening pass is fused into this force pass.
+  forces_and_kick(close ? 0.5 * dt : 0.0, close ? 0.0 : 0.5 * dt);
 }
 
 bool Simulation::kick_and_drift(double h) {
@@ -69,6 +72,10 @@ bool Simulation::kick_and_drift(double h) {
         drift_range<false, decltype(cdt)::value, decltype(type_a)::value>(lo, hi, h, tallies_[t]);
     });
   }
+  return drift_outcome();
+}
+
+bool Simulation::drift_outcome() {
   bool moved = false, outside = false;
   const DriftTally* rejected = nullptr;
   for (const DriftTally& d : tallies_) {
@@ -76,14 +83,20 @@ bool Simulation::kick_and_drift(double h) {
     if (d.rejected != DriftTally::kNone && (!rejected || d.rejected < rejected->rejected))
       rejected = &d;
   }
-  // The ranges are in index order: the lowest rejected index is the particle the
-  // closing pass's check_state would have named, with the state it saw.
+  // The lowest rejected index is the particle the closing pass's check_state
+  // would have named, with the state it saw.
   if (rejected)
     throw *state_error(rejected->rejected, rejected->position, rejected->velocity, rejected->omega);
   outside_pending_ = outside;
   spheres_valid_ = true;
   forces_cleared_ = true;
   return moved;
+}
+
+void Simulation::close_and_drift(std::uint32_t lo, std::uint32_t hi, double h, DriftTally& tally) {
+  with_rolling_terms([&](auto cdt, auto type_a) {
+    drift_range<true, decltype(cdt)::value, decltype(type_a)::value>(lo, hi, h, tally);
+  });
 }
 
 template <bool Close, bool Cdt, bool TypeA>
@@ -127,14 +140,15 @@ void Simulation::drift_range(std::uint32_t lo, std::uint32_t hi, double h, Drift
 #else
   one_by_one(lo, hi);
 #endif
-  tally.moved = moved;
-  tally.outside = outside;
+  tally.moved |= moved;  // a thread may drift several ranges (the fused pass)
+  tally.outside |= outside;
 }
 
 // Out of line: the filter fails only in a run going wrong.
 void Simulation::note_rejected(std::uint32_t i, DriftTally& tally) const {
   const auto& s = store_;
-  if (tally.rejected != DriftTally::kNone ||
+  // The lowest index a thread rejects (the fused pass drifts its ranges out of order).
+  if ((tally.rejected != DriftTally::kNone && tally.rejected < i) ||
       !state_error(i, s.position[i], s.velocity[i], s.omega[i]))
     return;
   tally.rejected = i;

@@ -134,3 +134,76 @@ TEST(FusedSteps, RejectedStateIsNamedAsByStep) {
   EXPECT_EQ(steps_at[0], steps_at[1]);
   EXPECT_GT(steps_at[0], 100u);  // in the middle of the run, not at its first step
 }
+
+namespace {
+
+// A lattice of 16 × 16 columns of 10 grains 0.1 mm apart on a floor, stirred, and
+// a layer of 256 above it thrown up at 2 m/s (out of the domain at z = 0.07 m, all at
+// one step, when `escape`): 2 816 grains, so that each part's force pass runs
+// in several segments and, on two threads, the second part's lowest particles wait
+// for the first part's spills.
+core::Simulation bed(int threads, bool escape) {
+  const std::vector<core::Material> mats{kPebble};
+  core::SimulationConfig cfg;
+  cfg.dt = 0.2 * core::rayleigh_time(0.0025, 2680, 1e8, 0.35);
+  cfg.threads = threads;
+  if (escape) cfg.domain = Eigen::AlignedBox3d(Vec3(-0.01, -0.01, -0.01), Vec3(0.1, 0.1, 0.07));
+  core::Simulation sim(
+      mats,
+      pair_table(mats, effects({"hertz_mindlin", "rolling_friction"}), Contact{0.5, 0.5, 0.1},
+                 {{"rolling_friction", {{"model", "cdt"}}}}),
+      cfg);
+  sim.add_wall(std::make_unique<core::PlaneWall>("floor", 0, Vec3::Zero(), Vec3::UnitZ()));
+  sim.add_wall(std::make_unique<core::PlaneWall>("pusher", 0, Vec3(0.085, 0, 0), -Vec3::UnitX(),
+                                                 Vec3(-0.2, 0, 0)));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 2560; ++k) {
+    const Vec3 x(0.003 + 0.0051 * (k % 16), 0.003 + 0.0051 * (k / 16 % 16),
+                 0.0026 + 0.0051 * (k / 256));
+    sim.add_particle(x, 0.0025, 0, 0.2 * Vec3(u(rng), u(rng), u(rng)),
+                     10.0 * Vec3(u(rng), u(rng), u(rng)));
+  }
+  for (int k = 0; k < 256; ++k)
+    sim.add_particle(Vec3(0.003 + 0.0051 * (k % 16), 0.003 + 0.0051 * (k / 16), 0.057), 0.0025, 0,
+                     Vec3(0, 0, 2.0));
+  return sim;
+}
+
+}  // namespace
+
+// The force pass drifts each segment of particles as soon as their forces are
+// complete (Simulation::part_forces): the same bits as step() by step(), on one and
+// two threads, with walls and rebuilds.
+TEST(FusedSteps, RunEqualsStepByStepAcrossSegments) {
+  for (int threads : {1, 2}) {
+    auto stepped = bed(threads, false), fused = bed(threads, false);
+    for (int s = 0; s < 1500; ++s) stepped.step();
+    fused.run(1500);
+    expect_same_state(stepped, fused, std::to_string(threads) + " threads");
+    EXPECT_GT(stepped.contact_count(), 500u);
+    EXPECT_GT(stepped.rebuild_count(), 1u);
+  }
+}
+
+// 256 grains leave the domain at one step, spread over the segments and parts of the
+// pass: run() names the one step() names (the lowest index the closing check rejects).
+TEST(FusedSteps, LowestRejectedGrainIsNamedAcrossSegments) {
+  for (int threads : {1, 2}) {
+    std::string messages[2];
+    for (int fused = 0; fused < 2; ++fused) {
+      auto sim = bed(threads, true);
+      try {
+        if (fused)
+          sim.run(5000);
+        else
+          for (int s = 0; s < 5000; ++s) sim.step();
+      } catch (const core::InstabilityError& e) {
+        messages[fused] = e.what();
+      }
+    }
+    ASSERT_FALSE(messages[0].empty()) << "the thrown grains must leave the domain";
+    EXPECT_NE(messages[0].find("left the domain"), std::string::npos) << messages[0];
+    EXPECT_EQ(messages[0], messages[1]) << threads << " threads";
+  }
+}
