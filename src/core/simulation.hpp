@@ -185,7 +185,7 @@ class Simulation {
   // Per part, in its own index range of busy_, the grains with wall work at the
   // last force pass, in index order (busy_count_ of them): while no far claim has
   // expired and the indices stand (busy_valid_), no other grain can have any, so
-  // the next pass walks this list instead of every grain (part_wall_forces). New
+  // the next pass walks this list instead of every grain (wall_pass_until). New
   // part ranges (partition_pairs, after every rebuild and resume) and expired
   // claims (expire_far_walls) clear busy_valid_.
   std::vector<std::uint32_t> busy_, busy_count_;
