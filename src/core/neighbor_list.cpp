@@ -71,6 +71,8 @@ void NeighborGrid::sort(ParticleStore& store, double cell_size) {
     hi = hi.cwiseMax(x);
   }
   cell_ = cell_size;
+  max_radius_ = 0.0;
+  for (double r : store.radius) max_radius_ = std::max(max_radius_, r);
   // The longest extent varies slowest: a cut between index ranges (the threads'
   // parts, partition_pairs) then crosses the smallest slab of the charge.
   const Vec3 extent = hi - lo;
@@ -157,15 +159,21 @@ void NeighborGrid::list_neighbours(const ParticleStore& store, double extra, std
                                    Pairs& touching, Pairs& apart) const {
   const Vec3& xi = store.position[i];
   const double ri = store.radius[i];
-  const std::int64_t c = cell_index(xi);
-  const std::int64_t cx = c % dims_[0], cy = (c / dims_[0]) % dims_[1],
-                     cz = c / (dims_[0] * dims_[1]);
-  for (std::int64_t z = std::max<std::int64_t>(cz - 1, 0); z <= std::min(cz + 1, dims_[2] - 1); ++z)
-    for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, dims_[1] - 1);
-         ++y) {
+  // A partner j lies within ri + R_max + extra of xi along every axis: only the
+  // cells that range meets (a sand grain's reach is ~¾ of the mixer's cell, so it
+  // skips the far side's cells along each axis). The slack covers the round-off
+  // of the cell bounds; a wider range only tests more candidates.
+  const double reach = (ri + max_radius_ + extra) * (1.0 + 1e-9) + 1e-12;
+  std::array<std::int64_t, 3> lo{}, hi{};
+  for (int d = 0; d < 3; ++d) {
+    const double u = (xi[axis_[d]] - origin_[d]) / cell_, r = reach / cell_;
+    lo[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(u - r)), 0, dims_[d] - 1);
+    hi[d] = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(u + r)), 0, dims_[d] - 1);
+  }
+  for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+    for (std::int64_t y = lo[1]; y <= hi[1]; ++y) {
       const std::int64_t row = (z * dims_[1] + y) * dims_[0];
-      const std::int64_t x0 = std::max<std::int64_t>(cx - 1, 0),
-                         x1 = std::min(cx + 1, dims_[0] - 1);
+      const std::int64_t x0 = lo[0], x1 = hi[0];
       // Cells x0..x1 of a row are contiguous in the sorted arrays.
       const std::uint32_t begin =
           std::max<std::uint32_t>(cell_start_[row + x0], static_cast<std::uint32_t>(i + 1));

@@ -37,9 +37,9 @@ class NeighborGrid {
   // Sorts the particles into cell order (reordering `store`), the cloud's longest
   // extent varying slowest; order(): new index k holds old index order()[k].
   void sort(ParticleStore& store, double cell_size);
-  // Lists all pairs with |xi − xj| < Ri + Rj + extra (cell_size of the last
-  // sort must be ≥ 2 R_max + extra), in PairList's block order (the same for any
-  // thread count). History and holds_state are only sized,
+  // Lists all pairs with |xi − xj| < Ri + Rj + extra, in PairList's block order
+  // (the same for any thread count): particle i's candidates are the cells within
+  // Ri + R_max + extra of it along each axis. History and holds_state are only sized,
   // their values left for the caller (HistoryCarrier::restore sets them all).
   void build_pairs(const ParticleStore& store, double extra, int threads, PairList& out);
   const std::vector<std::uint32_t>& order() const { return order_; }
@@ -48,6 +48,7 @@ class NeighborGrid {
   using Pairs = std::vector<std::array<std::uint32_t, 2>>;
   Vec3 origin_ = Vec3::Zero();
   double cell_ = 1.0;
+  double max_radius_ = 0.0;                    // of the last sort's particles
   std::array<std::int64_t, 3> dims_{1, 1, 1};  // along axis_[0] (fastest), [1], [2] (slowest)
   std::array<int, 3> axis_{0, 1, 2};
   std::vector<std::uint32_t> cell_start_;  // per cell, first particle; size cells + 1
