@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <optional>
 #include <random>
 
 #include "dem_fixture.hpp"
@@ -16,26 +17,35 @@ namespace {
 
 const core::Material kPebble = material("pebble", 2 * 1e8 * 1.35, 0.35, 2680.0);  // G softened
 
-// A pile of grains of two sizes thrown onto a floor against a wall moving in, with
-// friction and rolling friction: contacts form and break, the list is rebuilt; with
-// `removal` the grains that cross x = 0.045 m leave the domain and are removed.
-core::Simulation pile(const std::string& rolling_model, int threads, bool removal) {
+// Pebble grains with friction and rolling friction (`rolling_model`) on `threads`
+// threads, a floor and a wall at x = pusher_x moving in at 0.2 m/s.
+core::Simulation floor_and_pusher(const std::string& rolling_model, int threads, double pusher_x,
+                                  const std::optional<Eigen::AlignedBox3d>& domain,
+                                  bool remove_outside) {
   const std::vector<core::Material> mats{kPebble};
   core::SimulationConfig cfg;
   cfg.dt = 0.2 * core::rayleigh_time(0.0025, 2680, 1e8, 0.35);
   cfg.threads = threads;
-  if (removal) {
-    cfg.domain = Eigen::AlignedBox3d(Vec3(-1, -1, -1), Vec3(0.045, 1, 1));
-    cfg.remove_outside = true;
-  }
+  cfg.domain = domain;
+  cfg.remove_outside = remove_outside;
   core::Simulation sim(
       mats,
       pair_table(mats, effects({"hertz_mindlin", "rolling_friction"}), Contact{0.5, 0.5, 0.1},
                  {{"rolling_friction", {{"model", rolling_model}}}}),
       cfg);
   sim.add_wall(std::make_unique<core::PlaneWall>("floor", 0, Vec3::Zero(), Vec3::UnitZ()));
-  sim.add_wall(std::make_unique<core::PlaneWall>("pusher", 0, Vec3(0.06, 0, 0), -Vec3::UnitX(),
+  sim.add_wall(std::make_unique<core::PlaneWall>("pusher", 0, Vec3(pusher_x, 0, 0), -Vec3::UnitX(),
                                                  Vec3(-0.2, 0, 0)));
+  return sim;
+}
+
+// A pile of grains of two sizes thrown onto a floor against a wall moving in, with
+// friction and rolling friction: contacts form and break, the list is rebuilt; with
+// `removal` the grains that cross x = 0.045 m leave the domain and are removed.
+core::Simulation pile(const std::string& rolling_model, int threads, bool removal) {
+  std::optional<Eigen::AlignedBox3d> domain;
+  if (removal) domain = Eigen::AlignedBox3d(Vec3(-1, -1, -1), Vec3(0.045, 1, 1));
+  auto sim = floor_and_pusher(rolling_model, threads, 0.06, domain, removal);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int k = 0; k < 392; ++k) {
@@ -143,19 +153,9 @@ namespace {
 // in several segments and, on two threads, the second part's lowest particles wait
 // for the first part's spills.
 core::Simulation bed(int threads, bool escape) {
-  const std::vector<core::Material> mats{kPebble};
-  core::SimulationConfig cfg;
-  cfg.dt = 0.2 * core::rayleigh_time(0.0025, 2680, 1e8, 0.35);
-  cfg.threads = threads;
-  if (escape) cfg.domain = Eigen::AlignedBox3d(Vec3(-0.01, -0.01, -0.01), Vec3(0.1, 0.1, 0.07));
-  core::Simulation sim(
-      mats,
-      pair_table(mats, effects({"hertz_mindlin", "rolling_friction"}), Contact{0.5, 0.5, 0.1},
-                 {{"rolling_friction", {{"model", "cdt"}}}}),
-      cfg);
-  sim.add_wall(std::make_unique<core::PlaneWall>("floor", 0, Vec3::Zero(), Vec3::UnitZ()));
-  sim.add_wall(std::make_unique<core::PlaneWall>("pusher", 0, Vec3(0.085, 0, 0), -Vec3::UnitX(),
-                                                 Vec3(-0.2, 0, 0)));
+  std::optional<Eigen::AlignedBox3d> domain;
+  if (escape) domain = Eigen::AlignedBox3d(Vec3(-0.01, -0.01, -0.01), Vec3(0.1, 0.1, 0.07));
+  auto sim = floor_and_pusher("cdt", threads, 0.085, domain, false);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int k = 0; k < 2560; ++k) {
