@@ -57,6 +57,14 @@ core::Simulation pile(const std::string& rolling_model, int threads, bool remova
   return sim;
 }
 
+// `steps` steps through one run() call (fused) or one step() call each.
+void advance(core::Simulation& sim, bool fused, int steps) {
+  if (fused)
+    sim.run(steps);
+  else
+    for (int s = 0; s < steps; ++s) sim.step();
+}
+
 // Whether two arrays of vectors hold the same bits (±0 and NaN payloads included).
 bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
@@ -128,10 +136,7 @@ TEST(FusedSteps, RejectedStateIsNamedAsByStep) {
       sim.add_particle(Vec3(0.005 + 0.0085 * (k % 7), 0.005 + 0.0085 * (k / 7), 0.0024), 0.0025, 0);
     sim.add_particle(Vec3(0.03, 0.03, 0.02), 0.0025, 0, Vec3(0, 0, 2.0));  // out at ~5 ms
     try {
-      if (fused)
-        sim.run(20000);
-      else
-        for (int s = 0; s < 20000; ++s) sim.step();
+      advance(sim, fused, 20000);
     } catch (const core::InstabilityError& e) {
       messages[fused] = e.what();
       steps_at[fused] = sim.step_count();
@@ -194,10 +199,7 @@ TEST(FusedSteps, LowestRejectedGrainIsNamedAcrossSegments) {
     for (int fused = 0; fused < 2; ++fused) {
       auto sim = bed(threads, true);
       try {
-        if (fused)
-          sim.run(5000);
-        else
-          for (int s = 0; s < 5000; ++s) sim.step();
+        advance(sim, fused, 5000);
       } catch (const core::InstabilityError& e) {
         messages[fused] = e.what();
       }
