@@ -382,7 +382,7 @@ void Simulation::pair_forces(int part, std::size_t begin, std::size_t end) {
     }
     if (dist2 >= reach * reach) {
       if (list_.holds_state[p]) {
-        Effects::reset(list_.history[p]);
+        list_.history.reset(p);
         list_.holds_state[p] = 0;
       }
       continue;
@@ -408,7 +408,11 @@ void Simulation::pair_forces(int part, std::size_t begin, std::size_t end) {
     k.dt = dt;
     k.wall = false;
     ContactResult r;
-    Effects::evaluate(k, pm.mask, pm.params, list_.history[p], r);
+    // A copy of the pair's states in and out of its columns: the same evaluate as the
+    // wall contacts', so the same code and sums.
+    Effects::States history = list_.history.get(p);
+    Effects::evaluate(k, pm.mask, pm.params, history, r);
+    list_.history.set(p, history);
     list_.holds_state[p] = k.overlap > 0.0 || r.holds_state;
     const Vec3 f = r.normal_total() * k.normal + r.tangential;
     const Vec3 n_x_ft = k.normal.cross(r.tangential);

@@ -49,7 +49,7 @@ Lanes8 candidates8(const ParticleStore& store, std::uint32_t j, int n, const Vec
 
 void PairList::resize(std::size_t n) {
   pairs.resize(n);
-  history.assign(n, models::Effects::States{});
+  history.assign(n);
   holds_state.assign(n, 0);
 }
 
@@ -216,7 +216,7 @@ void HistoryCarrier::save(const ParticleStore& store, const PairList& list) {
   for (std::size_t p = 0; p < list.size(); ++p) {
     if (!list.holds_state[p]) continue;
     const auto [a, b] = list.pairs[p];  // id[a] < id[b] (build_pairs)
-    saved_[fill_[store.id[a]]++] = {store.id[b], list.history[p]};
+    saved_[fill_[store.id[a]]++] = {store.id[b], list.history.get(p)};
   }
 }
 
@@ -232,7 +232,7 @@ void HistoryCarrier::restore(const ParticleStore& store, PairList& list, int thr
     if (lower < rows)
       for (std::uint32_t e = row_start_[lower]; e < row_start_[lower + 1] && !found; ++e)
         if (saved_[e].upper_id == upper) found = &saved_[e];
-    list.history[p] = found ? found->state : models::Effects::States{};
+    list.history.set(p, found ? found->state : models::Effects::States{});
     list.holds_state[p] = found != nullptr;
   }
 }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/pair_history.hpp"
 #include "core/particles.hpp"
 #include "models/registry.hpp"
 
@@ -25,7 +26,7 @@ struct PairList {
   }
 
   std::vector<std::array<std::uint32_t, 2>> pairs;  // indices, id[first] < id[second]
-  std::vector<models::Effects::States> history;     // per pair
+  PairHistory history;                              // per pair
   std::vector<std::uint8_t> holds_state;            // touching or bonded last step
 
   std::size_t size() const { return pairs.size(); }

@@ -248,6 +248,8 @@ void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size
   const std::uint32_t own_end = partition_.first_index[part + 1];
   const auto& s = store_;
   const std::size_t materials = pairs_.material_count();
+  // The springs only (PairHistory's Hertz–Mindlin column): the batch needs no other state.
+  auto& springs = list_.history.column<kHertz>();
   Batch x;
   std::size_t lane_pair[Batch::lanes];
   int filled = 0;
@@ -255,7 +257,7 @@ void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size
   // history is reset); the pair holds state exactly when it is kept.
   auto keeps_contact = [&](int l, std::size_t p) {
     const bool touching = x.overlap[l] > 0.0;
-    if (!touching) Effects::reset(list_.history[p]);
+    if (!touching) list_.history.reset(p);
     list_.holds_state[p] = touching;
     return touching;
   };
@@ -283,7 +285,7 @@ void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size
         const std::size_t p = lane_pair[l];
         const auto [ia, ib] = list_.pairs[p];
         if (!keeps_contact(l, p)) continue;
-        _mm256_mask_storeu_pd(std::get<kHertz>(list_.history[p]).spring.data(), 0x7, spring[q]);
+        _mm256_mask_storeu_pd(springs[p].spring.data(), 0x7, spring[q]);
         auto share = [&](std::uint32_t i, __m256d fi, __m256d t, __m256d roll, double res) {
           const bool is_own = i < end;
           const std::uint32_t k = is_own ? i : i - end;
@@ -305,7 +307,7 @@ void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size
       const std::size_t p = lane_pair[l];
       const auto [ia, ib] = list_.pairs[p];
       if (!keeps_contact(l, p)) continue;
-      std::get<kHertz>(list_.history[p]).spring = Vec3(x.sx[l], x.sy[l], x.sz[l]);
+      springs[p].spring = Vec3(x.sx[l], x.sy[l], x.sz[l]);
       const Vec3 f(x.fx[l], x.fy[l], x.fz[l]), tau(x.taux[l], x.tauy[l], x.tauz[l]);
       constexpr bool r = decltype(rolling)::value, m = decltype(resistance)::value;
       add_share<r, m>(b, own_end, ia, f, Vec3(x.tix[l], x.tiy[l], x.tiz[l]), -tau, x.res_i[l]);
@@ -343,17 +345,17 @@ void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size
     const std::uint32_t *dropped = chunk.dropped, *touching = chunk.touching;
     for (std::uint32_t q = 0; q < nd; ++q) {
       const std::size_t p = first + dropped[q];
-      Effects::reset(list_.history[p]);
+      list_.history.reset(p);
       list_.holds_state[p] = 0;
     }
     for (std::uint32_t q = 0; q < nt; ++q) {
       const std::size_t p = first + touching[q];
-      // The history streams from memory (72 bytes a pair); the spring's line is asked
-      // for four touching pairs ahead.
-      if (q + 4 < nt) __builtin_prefetch(&std::get<kHertz>(list_.history[first + touching[q + 4]]));
+      // The springs stream from memory (24 bytes a pair); the line is asked for four
+      // touching pairs ahead.
+      if (q + 4 < nt) __builtin_prefetch(&springs[first + touching[q + 4]]);
       const auto [ia, ib] = list_.pairs[p];
       x.set_constants(filled, batch_constants_[s.material[ia] * materials + s.material[ib]]);
-      const Vec3& spring = std::get<kHertz>(list_.history[p]).spring;
+      const Vec3& spring = springs[p].spring;
 #if defined(__AVX512F__)
       lane_a[filled] = ia, lane_b[filled] = ib, lane_spring[filled] = &spring;  // flush gathers
 #else

@@ -120,7 +120,7 @@ void read_pairs(const fs::path& path, hid_t root, std::size_t particles, core::P
   for (const auto& pair : list.pairs)
     if (pair[0] >= particles || pair[1] >= particles)
       throw IoError(path.string(), "pairs/pairs", "pair index beyond the particle count");
-  unpack_states(g.get(), "history", n, [&](std::size_t k, const auto& s) { list.history[k] = s; });
+  unpack_states(g.get(), "history", n, [&](std::size_t k, const auto& s) { list.history.set(k, s); });
 }
 
 void read_walls(hid_t root, std::size_t particles, std::vector<core::WallSlot>& slots) {

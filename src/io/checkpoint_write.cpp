@@ -93,7 +93,7 @@ std::vector<std::uint8_t> pack_states(std::size_t n, Get state_of) {
 void write_pairs(hid_t root, const core::PairList& list) {
   h5::Handle g = h5::create_group(root, cl::kPairs);
   h5::write_array(g.get(), "pairs", h5::rows_data(list.pairs), {list.size(), 2}, false);
-  const auto bytes = pack_states(list.size(), [&](std::size_t k) { return list.history[k]; });
+  const auto bytes = pack_states(list.size(), [&](std::size_t k) { return list.history.get(k); });
   h5::write_array(g.get(), "history", bytes.data(), {list.size(), cl::history_packed_size()},
                   false);
   write_1d(g.get(), "holds_state", list.holds_state);

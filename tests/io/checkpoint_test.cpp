@@ -65,8 +65,8 @@ void expect_identical(core::Simulation& a, core::Simulation& b) {
   const auto &l = a.pair_list(), &m = b.pair_list();
   EXPECT_TRUE(same_bytes(l.pairs, m.pairs));
   EXPECT_TRUE(same_bytes(l.holds_state, m.holds_state));
-  EXPECT_EQ(packed(l.size(), [&](std::size_t k) { return l.history[k]; }),
-            packed(m.size(), [&](std::size_t k) { return m.history[k]; }));
+  EXPECT_EQ(packed(l.size(), [&](std::size_t k) { return l.history.get(k); }),
+            packed(m.size(), [&](std::size_t k) { return m.history.get(k); }));
   const auto &s = a.wall_slots(), &t = b.wall_slots();
   ASSERT_EQ(s.size(), t.size());
   for (std::size_t k = 0; k < s.size(); ++k) {
@@ -123,7 +123,8 @@ TEST_P(CheckpointResume, ContinuesBitIdentically) {
 
   auto forgetful = empty_scene(threads);
   io::load_checkpoint(path, *forgetful, loaded);
-  for (auto& h : forgetful->pair_list().history) h = models::Effects::States{};
+  auto& forgotten = forgetful->pair_list().history;
+  forgotten.assign(forgotten.size());
   forgetful->run(kSteps);
   EXPECT_FALSE(same_bytes(uninterrupted->particles().position, forgetful->particles().position))
       << "losing the tangential springs must change the trajectory";

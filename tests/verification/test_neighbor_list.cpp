@@ -145,14 +145,14 @@ TEST(NeighborList, HistoryFollowsTheIdsThroughAReorder) {
   grid.sort(s, cell);
   core::PairList list;
   grid.build_pairs(s, extra, 1, list);
-  list.history.assign(list.size(), {});
+  list.history.assign(list.size());
   list.holds_state.assign(list.size(), 0);
   const auto tag = [](std::uint32_t a, std::uint32_t b) { return 1e-3 * a + 1e-9 * b; };
   std::size_t kept = 0;
   for (std::size_t p = 0; p < list.size(); ++p) {
     if (p % 3 == 0) continue;  // a third of the listed pairs are not in contact
     const auto [a, b] = list.pairs[p];
-    std::get<0>(list.history[p]).spring.x() = tag(s.id[a], s.id[b]);
+    std::get<0>(list.history.at(p)).spring.x() = tag(s.id[a], s.id[b]);
     list.holds_state[p] = 1;
     ++kept;
   }
@@ -165,11 +165,11 @@ TEST(NeighborList, HistoryFollowsTheIdsThroughAReorder) {
   std::size_t restored = 0;
   for (std::size_t p = 0; p < list.size(); ++p) {
     if (!list.holds_state[p]) {
-      EXPECT_EQ(std::get<0>(list.history[p]).spring.x(), 0.0);
+      EXPECT_EQ(std::get<0>(list.history.at(p)).spring.x(), 0.0);
       continue;
     }
     const auto [a, b] = list.pairs[p];
-    EXPECT_EQ(std::get<0>(list.history[p]).spring.x(), tag(s.id[a], s.id[b]));
+    EXPECT_EQ(std::get<0>(list.history.at(p)).spring.x(), tag(s.id[a], s.id[b]));
     ++restored;
   }
   EXPECT_GT(restored, kept / 2);  // most contacts survive a 0.5 mm jiggle
