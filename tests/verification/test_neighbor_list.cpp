@@ -175,3 +175,34 @@ TEST(NeighborList, HistoryFollowsTheIdsThroughAReorder) {
   EXPECT_GT(restored, kept / 2);  // most contacts survive a 0.5 mm jiggle
   EXPECT_LE(restored, kept);
 }
+
+// The history's columns (one array per effect) hold each pair's whole States: what
+// set() wrote comes back from get() after the arrays grow, column by column, and
+// reset() empties every column of that pair only.
+TEST(PairHistory, HoldsEachPairsStatesAcrossColumns) {
+  using States = models::Effects::States;
+  auto tagged = [](double t) {
+    States s{};
+    std::get<0>(s).spring = Vec3(t, 2 * t, 3 * t);
+    std::get<2>(s) = {true, 4 * t};
+    std::get<3>(s).spring_torque = Vec3(5 * t, 6 * t, 7 * t);
+    return s;
+  };
+  auto same = [](const States& a, const States& b) {
+    return std::get<0>(a).spring == std::get<0>(b).spring &&
+           std::get<2>(a).formed == std::get<2>(b).formed &&
+           std::get<2>(a).contact_force == std::get<2>(b).contact_force &&
+           std::get<3>(a).spring_torque == std::get<3>(b).spring_torque;
+  };
+  core::PairHistory h;
+  h.assign(3);
+  for (std::size_t p = 0; p < 3; ++p) h.set(p, tagged(1.0 + p));
+  h.resize(1000);  // reallocates every column
+  for (std::size_t p = 0; p < 3; ++p) EXPECT_TRUE(same(h.get(p), tagged(1.0 + p))) << p;
+  EXPECT_TRUE(same(h.get(999), States{}));
+  EXPECT_EQ(h.column<0>()[1].spring, Vec3(2.0, 4.0, 6.0));  // the batch's view of pair 1
+  h.reset(1);
+  EXPECT_TRUE(same(h.get(1), States{}));
+  EXPECT_TRUE(same(h.get(0), tagged(1.0)));
+  EXPECT_TRUE(same(h.get(2), tagged(3.0)));
+}
