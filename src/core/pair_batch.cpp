@@ -115,6 +115,20 @@ void gather_lanes(Batch& x, int base, const ParticleStore& s, const Eigen::Vecto
   for (int l = 0; l < 8; ++l) x.ma[base + l] = s.mass[a[l]], x.mb[base + l] = s.mass[b[l]];
 }
 
+// The constants of lanes [base, base + 8) from the tables, by each lane's material
+// pair (the values set_constants would copy).
+void constant_lanes(Batch& x, int base, const std::uint32_t* pair_kind,
+                    const double (&table)[8][16]) {
+  const __m512i k =
+      _mm512_cvtepu32_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(pair_kind)));
+  Batch::A* const to[8] = {&x.e_star, &x.g_star, &x.nd,          &x.td,
+                           &x.mu_s,   &x.mu_r,   &x.cap_contact, &x.cdt};
+  for (int c = 0; c < 8; ++c) {
+    const __m512d lo = _mm512_load_pd(table[c]), hi = _mm512_load_pd(table[c] + 8);
+    _mm512_storeu_pd(to[c]->data() + base, _mm512_permutex2var_pd(lo, k, hi));
+  }
+}
+
 // Lanes [base, base + 8) of three lane arrays as eight rows (x, y, z, 0):
 // transpose's inverse, so that each lane's Vec3 is one register.
 void rows_of(const Batch::A& x, const Batch::A& y, const Batch::A& z, int base, __m256d* r) {
@@ -241,6 +255,14 @@ void Simulation::prepare_batch() {
       batch_cdt_ = batch_cdt_ || c.cdt;
       batch_type_a_ = batch_type_a_ || (rolling && !c.cdt);
     }
+  batch_tables_ = BatchTables{};
+  batch_tables_used_ = count * count <= 16;
+  for (std::size_t k = 0; k < batch_constants_.size() && batch_tables_used_; ++k) {
+    const Batch::Constants& c = batch_constants_[k];
+    const double values[8] = {c.e_star, c.g_star, c.normal_damping,          c.tangential_damping,
+                              c.mu_s,   c.mu_r,   c.cap_contact ? 1.0 : 0.0, c.cdt ? 1.0 : 0.0};
+    for (int v = 0; v < 8; ++v) batch_tables_.value[v][k] = values[v];
+  }
 }
 
 void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size_t pair_end) {
@@ -317,17 +339,25 @@ void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size
 #endif
   // Computes the filled lanes (the rest repeat lane 0) and adds their shares.
 #if defined(__AVX512F__)
-  std::uint32_t lane_a[Batch::lanes], lane_b[Batch::lanes];
+  std::uint32_t lane_a[Batch::lanes], lane_b[Batch::lanes], lane_kind[Batch::lanes];
   const Vec3* lane_spring[Batch::lanes];
+  const bool tables = batch_tables_used_;
 #endif
   auto flush = [&] {
 #if defined(__AVX512F__)
-    for (int l = filled; l < Batch::lanes; ++l)  // the rest repeat lane 0, as pad does
+    for (int l = filled; l < Batch::lanes; ++l) {  // the rest repeat lane 0, as pad does
       lane_a[l] = lane_a[0], lane_b[l] = lane_b[0], lane_spring[l] = lane_spring[0];
-    for (int g = 0; g < Batch::lanes; g += 8)
+      lane_kind[l] = lane_kind[0];
+    }
+    for (int g = 0; g < Batch::lanes; g += 8) {
       gather_lanes(x, g, s, spheres_.data(), lane_a + g, lane_b + g, lane_spring + g);
-#endif
+      if (tables) constant_lanes(x, g, lane_kind + g, batch_tables_.value);
+    }
+    // Every lane is gathered; without tables only the filled lanes' constants are set.
+    if (!tables) x.pad(filled);
+#else
     x.pad(filled);
+#endif
     x.compute(config_.dt);
     if (!batch_type_a_)
       add_lanes(std::bool_constant<true>{}, std::bool_constant<false>{});
@@ -354,11 +384,14 @@ void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size
       // touching pairs ahead.
       if (q + 4 < nt) __builtin_prefetch(&springs[first + touching[q + 4]]);
       const auto [ia, ib] = list_.pairs[p];
-      x.set_constants(filled, batch_constants_[s.material[ia] * materials + s.material[ib]]);
+      const auto kind = static_cast<std::uint32_t>(s.material[ia] * materials + s.material[ib]);
       const Vec3& spring = springs[p].spring;
 #if defined(__AVX512F__)
       lane_a[filled] = ia, lane_b[filled] = ib, lane_spring[filled] = &spring;  // flush gathers
+      lane_kind[filled] = kind;
+      if (!tables) x.set_constants(filled, batch_constants_[kind]);
 #else
+      x.set_constants(filled, batch_constants_[kind]);
       const Eigen::Vector4d& sa = spheres_[ia];
       const Eigen::Vector4d& sb = spheres_[ib];
       gather(x, filled, s, sa.head<3>() - sb.head<3>(), sa[3], sb[3], ia, ib);

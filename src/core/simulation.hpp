@@ -234,6 +234,14 @@ class Simulation {
   // Per material pair (a × count + b) the batch's constants; batchable_ when
   // every pair is Hertz–Mindlin with at most type A or CDT rolling friction.
   std::vector<PairBatch::Constants> batch_constants_;
+  // The same constants as lane tables, per constant its value for each material
+  // pair (at most 16 of them: batch_tables_used_), so that the AVX-512 loop gives
+  // eight lanes theirs with one permute instead of eight stores a lane.
+  struct BatchTables {
+    alignas(64) double value[8][16];
+  };
+  BatchTables batch_tables_{};
+  bool batch_tables_used_ = false;
   bool batchable_ = false;
   // Whether any pair's rolling friction is CDT / type A (EPSD2 counts as type A):
   // the batch adds only the shares that can be non-zero (the others are ±0, which

@@ -264,6 +264,57 @@ TEST(ContactBatch, CdtTorquesReachTheGrainsAsOnTheOneContactPath) {
   for (int k = 0; k < 2; ++k) EXPECT_LT((batched[k] - scalar[k]).norm(), 1e-9 * change) << k;
 }
 
+// Three materials whose every pair has its own restitution, friction and rolling
+// friction: the batch gives each lane its pair's constants (from lane tables on
+// AVX-512 builds, nine pairs, so both halves of the table), and the pile settles as
+// on the one-contact path. A lane given another pair's constants moves grains by far
+// more than round-off.
+std::vector<Vec3> settle_three_materials(bool batched, bool* used) {
+  const double r = kRadius;
+  const std::vector<core::Material> mats{testing::material("sand", 2.5e8, 0.25, 2500.0),
+                                         testing::material("pebble", 6e8, 0.2, 2650.0),
+                                         testing::material("slag", 1.5e9, 0.3, 3200.0)};
+  core::SimulationConfig cfg;
+  cfg.dt = 0.2 * core::rayleigh_time(0.8 * r, 3200.0, mats[2].props.shear_modulus, 0.3);
+  cfg.batched_contacts = batched;
+  const core::PairTable table(
+      mats, testing::effects({"hertz_mindlin", "rolling_friction"}),
+      {{"rolling_friction", {{"model", "type_a"}}}}, [](std::size_t a, std::size_t b) {
+        const double k = static_cast<double>(a + b + a * b);  // distinct for each pair
+        core::InteractionValues v;
+        v.numbers = {{"restitution", 0.3 + 0.05 * k},
+                     {"static_friction", 0.2 + 0.05 * k},
+                     {"rolling_friction", 0.05 + 0.02 * k}};
+        return v;
+      });
+  core::Simulation sim(mats, table, cfg);
+  *used = sim.contacts_batched();
+  sim.add_wall(std::make_unique<core::PlaneWall>("floor", 0, Vec3::Zero(), Vec3::UnitZ()));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int z = 0; z < 6; ++z)
+    for (int y = 0; y < 6; ++y)
+      for (int x = 0; x < 6; ++x)
+        sim.add_particle(Vec3(2.2 * r * x, 2.2 * r * y, r + 2.2 * r * z) +
+                             0.1 * r * Vec3(u(rng), u(rng), u(rng)),
+                         r * (1.0 + 0.2 * u(rng)), (x + y + z) % 3,
+                         0.1 * Vec3(u(rng), u(rng), u(rng)));
+  sim.run(3000);
+  const auto& p = sim.particles();
+  std::vector<Vec3> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = p.position[i];
+  return out;
+}
+
+TEST(ContactBatch, EachMaterialPairKeepsItsConstants) {
+  bool on = false, off = true;
+  const auto batched = settle_three_materials(true, &on);
+  const auto scalar = settle_three_materials(false, &off);
+  ASSERT_TRUE(on);
+  ASSERT_FALSE(off);
+  EXPECT_LT(worst_difference(batched, scalar), 1e-9);
+}
+
 TEST(ContactBatch, TablesWithCohesionKeepTheOneContactPath) {
   const auto enabled = testing::effects({"hertz_mindlin", "linear_cohesion", "rolling_friction"});
   bool on = true, off = true;
