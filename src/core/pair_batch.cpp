@@ -380,9 +380,8 @@ void Simulation::pair_forces_batched(int part, std::size_t pair_begin, std::size
     }
     for (std::uint32_t q = 0; q < nt; ++q) {
       const std::size_t p = first + touching[q];
-      // The springs stream from memory (24 bytes a pair); the line is asked for four
-      // touching pairs ahead.
-      if (q + 4 < nt) __builtin_prefetch(&springs[first + touching[q + 4]]);
+      // The springs stream from memory, 24 bytes a pair nearly in order: the hardware's
+      // prefetch suffices (asking four touching pairs ahead measured alike, session 26).
       const auto [ia, ib] = list_.pairs[p];
       const auto kind = static_cast<std::uint32_t>(s.material[ia] * materials + s.material[ib]);
       const Vec3& spring = springs[p].spring;
