@@ -199,24 +199,31 @@ core::Simulation sand_engine(bool batched, const std::vector<std::size_t>& enabl
                           cfg);
 }
 
-std::vector<Vec3> settle(bool batched, const std::vector<std::size_t>& enabled, bool* used) {
+// A 6 × 6 × 6 pile of jittered grains of radius kRadius ± 20 % on a floor, material
+// (x + y + z) mod `materials` by their place, settled for 3 000 steps; positions by id.
+std::vector<Vec3> settle_pile(core::Simulation& sim, unsigned seed, int materials) {
   const double r = kRadius;
-  core::Simulation sim = sand_engine(batched, enabled, "type_a", 0.2);
-  *used = sim.contacts_batched();
   sim.add_wall(std::make_unique<core::PlaneWall>("floor", 0, Vec3::Zero(), Vec3::UnitZ()));
-  std::mt19937 rng(3);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int z = 0; z < 6; ++z)
     for (int y = 0; y < 6; ++y)
       for (int x = 0; x < 6; ++x)
         sim.add_particle(Vec3(2.2 * r * x, 2.2 * r * y, r + 2.2 * r * z) +
                              0.1 * r * Vec3(u(rng), u(rng), u(rng)),
-                         r * (1.0 + 0.2 * u(rng)), 0, 0.1 * Vec3(u(rng), u(rng), u(rng)));
+                         r * (1.0 + 0.2 * u(rng)), (x + y + z) % materials,
+                         0.1 * Vec3(u(rng), u(rng), u(rng)));
   sim.run(3000);
   const auto& p = sim.particles();
   std::vector<Vec3> out(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = p.position[i];
   return out;
+}
+
+std::vector<Vec3> settle(bool batched, const std::vector<std::size_t>& enabled, bool* used) {
+  core::Simulation sim = sand_engine(batched, enabled, "type_a", 0.2);
+  *used = sim.contacts_batched();
+  return settle_pile(sim, 3, 1);
 }
 
 double worst_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -289,21 +296,7 @@ std::vector<Vec3> settle_three_materials(bool batched, bool* used) {
       });
   core::Simulation sim(mats, table, cfg);
   *used = sim.contacts_batched();
-  sim.add_wall(std::make_unique<core::PlaneWall>("floor", 0, Vec3::Zero(), Vec3::UnitZ()));
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int z = 0; z < 6; ++z)
-    for (int y = 0; y < 6; ++y)
-      for (int x = 0; x < 6; ++x)
-        sim.add_particle(Vec3(2.2 * r * x, 2.2 * r * y, r + 2.2 * r * z) +
-                             0.1 * r * Vec3(u(rng), u(rng), u(rng)),
-                         r * (1.0 + 0.2 * u(rng)), (x + y + z) % 3,
-                         0.1 * Vec3(u(rng), u(rng), u(rng)));
-  sim.run(3000);
-  const auto& p = sim.particles();
-  std::vector<Vec3> out(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = p.position[i];
-  return out;
+  return settle_pile(sim, 5, 3);
 }
 
 TEST(ContactBatch, EachMaterialPairKeepsItsConstants) {
