@@ -1,7 +1,7 @@
 // The contact history of the listed pairs, one array per effect (structure of
 // arrays): the SIMD pair loop reads and writes only the Hertz–Mindlin springs, 24
 // bytes a touching pair streamed instead of the 72 of a whole Effects::States
-// (docs/performance.md, session 26: 1 % of the mixer's step). Everything else sees
+// (docs/performance.md, session 26: 2 % of the mixer's step). Everything else sees
 // a pair's states as one tuple: get/set copy it, at() gives references to it.
 // (Effects::evaluate takes a copy: a template over references changed its rounding.)
 #pragma once
