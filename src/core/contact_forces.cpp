@@ -6,16 +6,11 @@
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <omp.h>
-#if defined(__x86_64__)
-#include <immintrin.h>
-#endif
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include "core/kick.hpp"
 #include "core/kick_lanes.hpp"
@@ -175,10 +170,7 @@ void Simulation::forces_and_kick(double h, double drift_h) {
   const int parts = config_.threads;
   // The fused pass needs the list in block order (the segments' pair ranges).
   const bool fused = drift_h > 0.0 && !partition_.block_pair.empty();
-  if (fused) {  // both allocate at the first step only
-    tallies_.assign(parts, DriftTally{});
-    signals_.assign(parts, PartSignal{});
-  }
+  if (fused) tallies_.assign(parts, DriftTally{});  // allocates at the first step only
   int bad = 0;
 #pragma omp parallel num_threads(parts) reduction(| : bad)
   {
@@ -189,12 +181,20 @@ void Simulation::forces_and_kick(double h, double drift_h) {
     for (int t = thread; t < parts; t += stride) {
       clear_own_forces(t);
       part_forces(t, fused ? drift_h : 0.0, fused ? &tallies_[thread] : nullptr);
-      if (fused) std::atomic_ref(signals_[t].done).store(1, std::memory_order_release);
     }
-    if (fused) {
-      close_spilled(thread, drift_h);
-    } else {
 #pragma omp barrier
+    if (fused) {
+      // Phase 2 of the fused pass: the particles that received spills, split
+      // between the threads (each particle's spills in the order of the parts).
+      for (int t = 1; t < parts; ++t) {
+        const std::uint32_t lo = partition_.first_index[t], hi = partition_.drift_first[t];
+        const auto a = static_cast<std::uint32_t>(lo + std::uint64_t{hi - lo} * thread / stride);
+        const auto b =
+            static_cast<std::uint32_t>(lo + std::uint64_t{hi - lo} * (thread + 1) / stride);
+        add_spills(a, b);
+        close_and_drift(a, b, drift_h, tallies_[thread]);
+      }
+    } else {
       closing_kicks(thread, stride, h, bad);
     }
   }
@@ -211,63 +211,6 @@ void Simulation::forces_and_kick(double h, double drift_h) {
     closing_pending_ = false;
     drift_moved_ = drift_outcome();
     drift_done_ = true;
-  }
-}
-
-// Phase 2 of the fused pass: part u's spill range [first_index[u], drift_first[u])
-// receives shares from earlier parts, so it is kicked and drifted once those parts
-// are done and part u has passed it (its later pairs and walls no longer touch
-// it). Whichever threads get there take it in chunks: which thread does a chunk
-// changes no bit (add_spills adds in the parts' order), so the thread that
-// finishes its part first takes the slower one's share instead of waiting for it
-// at a barrier, as it did before (docs/performance.md, session 27).
-void Simulation::close_spilled(int thread, double drift_h) {
-  const auto& pt = partition_;
-  for (int u = 1; u < config_.threads; ++u) {
-    const std::uint32_t lo = pt.first_index[u], hi = pt.drift_first[u];
-    const std::uint32_t chunks = (hi - lo + kSpillChunk - 1) / kSpillChunk;
-    std::atomic_ref claimed(signals_[u].claimed);
-    auto taken = [](std::uint64_t c) { return (c & 0xffffffffu) + (c >> 32); };
-    if (taken(claimed.load(std::memory_order_relaxed)) >= chunks) continue;
-    wait_for_spills(u, hi);
-    // The earlier parts' threads from the front, the part's own from the back: each
-    // keeps the lines nearest its own part as long as the other is still busy.
-    const bool front = thread < u;
-    const std::uint64_t step = front ? 1 : std::uint64_t{1} << 32;
-    for (;;) {
-      std::uint64_t c = claimed.load(std::memory_order_relaxed);
-      while (taken(c) < chunks &&
-             !claimed.compare_exchange_weak(c, c + step, std::memory_order_relaxed)) {
-      }
-      if (taken(c) >= chunks) break;
-      const std::uint32_t k = front ? c & 0xffffffffu : chunks - 1 - (c >> 32);
-      const std::uint32_t a = lo + k * kSpillChunk, b = std::min(hi, a + kSpillChunk);
-      add_spills(a, b);
-      close_and_drift(a, b, drift_h, tallies_[thread]);
-    }
-  }
-}
-
-// Spins (the threads wait actively at barriers too, OMP_WAIT_POLICY) and yields
-// after a while, so that a thread sharing a core with the one it waits for lets it run.
-void Simulation::wait_for_spills(int part, std::uint32_t hi) const {
-  const auto& pt = partition_;
-  auto ready = [&] {
-    if (std::atomic_ref(signals_[part].through).load(std::memory_order_acquire) < hi) return false;
-    for (int v = 0; v < part; ++v)
-      if (pt.spill_end[v] > pt.first_index[part] &&
-          std::atomic_ref(signals_[v].done).load(std::memory_order_acquire) == 0)
-        return false;
-    return true;
-  };
-  for (int spins = 0; !ready(); ++spins) {
-    if (spins < 4096) {
-#if defined(__x86_64__)
-      _mm_pause();
-#endif
-    } else {
-      std::this_thread::yield();
-    }
   }
 }
 
@@ -321,7 +264,6 @@ void Simulation::part_forces(int part, double drift_h, DriftTally* tally) {
       pairs(from, to);
       wall_pass_until(part, hi, walls);
       close_and_drift(std::max(lo, pt.drift_first[part]), hi, drift_h, *tally);
-      std::atomic_ref(signals_[part].through).store(hi, std::memory_order_release);
       from = to;
     }
   }

@@ -205,9 +205,9 @@ class Simulation {
   // list is built in blocks of lower indices, in block order, and the parts own
   // whole blocks: PairList::kBlock, neighbor_list.hpp). A pair's
   // other particle may belong to a later part: that share goes to the part's
-  // spill buffer over [first_index[t+1], spill_end[t]), added once the parts
-  // that spill to the particle are done (unfused: after a barrier; fused: by any
-  // free thread, close_spilled). No reduction over all particles, no write races. The split
+  // spill buffer over [first_index[t+1], spill_end[t]), added after the pair
+  // and wall loops of all parts (one barrier) by the thread that kicks the
+  // particle. No reduction over all particles, no write races. The split
   // equalises an estimate of the pair work (phase_one_costs).
   struct Partition {
     std::vector<std::uint32_t> first_index, spill_end;
@@ -291,20 +291,6 @@ class Simulation {
     Vec3 position, velocity, omega;  // the rejected grain's state after the closing kick
   };
   std::vector<DriftTally> tallies_;  // per thread
-  // Per part, what its phase 1 has published in the fused pass (std::atomic_ref):
-  // `through`, the end of its last finished segment; `done`, its loops are over;
-  // `claimed`, the chunks of its spill range taken so far (close_spilled). A line
-  // each: the threads write their own parts' signals while the others poll them.
-  struct alignas(64) PartSignal {
-    std::uint32_t through = 0, done = 0;
-    std::uint64_t claimed = 0;  // chunks taken from the front (low half), the back (high)
-  };
-  std::vector<PartSignal> signals_;
-  // Phase 2 of the fused pass, in chunks of kSpillChunk particles taken by any
-  // thread whose parts are done, once a spill range's parts are (wait_for_spills).
-  void close_spilled(int thread, double drift_h);
-  void wait_for_spills(int part, std::uint32_t hi) const;
-  static constexpr std::uint32_t kSpillChunk = 64;
   // Part `part`'s pairs and wall contacts, in segments of kSegment particles each
   // followed by the fused drift (drift_h > 0) of those whose force is complete
   // (512–2048 measured alike, 64 and 128 slower: docs/performance.md, session 25).

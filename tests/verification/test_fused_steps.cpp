@@ -178,10 +178,9 @@ core::Simulation bed(int threads, bool escape) {
 }  // namespace
 
 // The force pass drifts each segment of particles as soon as their forces are
-// complete (Simulation::part_forces), and the particles that receive spills once
-// their parts are done, in chunks taken by whichever thread is free
-// (close_spilled): the same bits as step() by step(), on one to three threads
-// (three parts: spills from two parts into one range), with walls and rebuilds.
+// complete (Simulation::part_forces), and the particles that receive spills after
+// the barrier: the same bits as step() by step(), on one to three threads (three
+// parts: spills from two parts into one range), with walls and rebuilds.
 TEST(FusedSteps, RunEqualsStepByStepAcrossSegments) {
   for (int threads : {1, 2, 3}) {
     auto stepped = bed(threads, false), fused = bed(threads, false);
