@@ -62,7 +62,7 @@ std::int64_t NeighborGrid::cell_index(const Vec3& x) const {
   return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0];
 }
 
-void NeighborGrid::sort(ParticleStore& store, double cell_size) {
+void NeighborGrid::sort(ParticleStore& store, double cell_size, int threads) {
   const std::size_t n = store.size();
   Vec3 lo = Vec3::Constant(0.0), hi = Vec3::Constant(0.0);
   if (n > 0) lo = hi = store.position[0];
@@ -103,7 +103,7 @@ void NeighborGrid::sort(ParticleStore& store, double cell_size) {
   order_.resize(n);
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  store.reorder(order_);
+  store.reorder(order_, threads);
 }
 
 void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int threads,
@@ -150,9 +150,15 @@ void NeighborGrid::build_pairs(const ParticleStore& store, double extra, int thr
   out.pairs.resize(total);
   out.history.resize(total);
   out.holds_state.resize(total);
-  std::size_t k = 0;
-  for (const auto& t : thread_pairs_)
-    for (const auto& p : t) out.pairs[k++] = p;
+  // Each thread copies its own blocks' pairs (in its cache) to their place.
+  std::vector<std::size_t>& offset = thread_offsets_;
+  offset.assign(thread_pairs_.size() + 1, 0);
+  for (std::size_t t = 0; t < thread_pairs_.size(); ++t)
+    offset[t + 1] = offset[t] + thread_pairs_[t].size();
+  const auto parts = static_cast<std::ptrdiff_t>(thread_pairs_.size());
+#pragma omp parallel for num_threads(threads) schedule(static, 1) if (threads > 1)
+  for (std::ptrdiff_t t = 0; t < parts; ++t)
+    std::copy(thread_pairs_[t].begin(), thread_pairs_[t].end(), out.pairs.begin() + offset[t]);
 }
 
 void NeighborGrid::list_neighbours(const ParticleStore& store, double extra, std::size_t i,

@@ -37,7 +37,7 @@ class NeighborGrid {
  public:
   // Sorts the particles into cell order (reordering `store`), the cloud's longest
   // extent varying slowest; order(): new index k holds old index order()[k].
-  void sort(ParticleStore& store, double cell_size);
+  void sort(ParticleStore& store, double cell_size, int threads = 1);
   // Lists all pairs with |xi − xj| < Ri + Rj + extra, in PairList's block order
   // (the same for any thread count): particle i's candidates are the cells within
   // Ri + R_max + extra of it along each axis. History and holds_state are only sized,
@@ -57,6 +57,7 @@ class NeighborGrid {
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> fill_;                 // counting-sort scratch, kept between rebuilds
   std::vector<Pairs> thread_pairs_, thread_apart_;  // per thread, kept between rebuilds
+  std::vector<std::size_t> thread_offsets_;          // where each thread's pairs go
 
   std::int64_t cell_index(const Vec3& x) const;
   // The pairs (i, j > i) of particle i, into `touching` or `apart` by the distance now.

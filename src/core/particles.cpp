@@ -27,26 +27,33 @@ std::uint32_t ParticleStore::add(const Vec3& x, double r, double density, std::i
   return next_id++;
 }
 
+// Each thread writes the new indices its part will own at the next force pass
+// (about equal halves on two: the split of partition_pairs moves little), so
+// that their lines start in its own cache: the two vCPUs of the bench machine
+// share no L3, and a line written by the other core costs ~200 ns to fetch
+// (docs/performance.md, session 27).
 template <class T>
 static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order,
-                    std::vector<T>& tmp) {
+                    std::vector<T>& tmp, int threads) {
   tmp.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
+  const auto n = static_cast<std::ptrdiff_t>(order.size());
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+  for (std::ptrdiff_t k = 0; k < n; ++k) tmp[k] = a[order[k]];
   a.swap(tmp);
 }
 
-void ParticleStore::reorder(const std::vector<std::uint32_t>& order) {
+void ParticleStore::reorder(const std::vector<std::uint32_t>& order, int threads) {
   thread_local std::vector<Vec3> tv;
   thread_local std::vector<double> td;
   thread_local std::vector<std::int32_t> ti;
   thread_local std::vector<std::uint32_t> tu;
   for (auto* a : {&position, &velocity, &omega, &velocity_predicted, &omega_predicted, &force,
                   &torque, &rolling_torque})
-    permute(*a, order, tv);
+    permute(*a, order, tv, threads);
   for (auto* a : {&rolling_resistance, &radius, &mass, &inertia, &inv_mass, &inv_inertia})
-    permute(*a, order, td);
-  permute(material, order, ti);
-  permute(id, order, tu);
+    permute(*a, order, td, threads);
+  permute(material, order, ti, threads);
+  permute(id, order, tu, threads);
 }
 
 void ParticleStore::clear_forces() {

@@ -31,8 +31,9 @@ struct ParticleStore {
                     const Vec3& v = Vec3::Zero(), const Vec3& w = Vec3::Zero());
 
   // Reorders every array so that new index k holds old index order[k]; an
-  // order shorter than size() drops the particles it does not name.
-  void reorder(const std::vector<std::uint32_t>& order);
+  // order shorter than size() drops the particles it does not name. `threads`
+  // share each array's copy in equal index ranges, as the parts will own them.
+  void reorder(const std::vector<std::uint32_t>& order, int threads = 1);
 
   void clear_forces();
 

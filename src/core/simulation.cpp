@@ -69,11 +69,21 @@ void Simulation::resume_at(double time, std::uint64_t steps) {
   drift_done_ = false;
 }
 
+// Both in equal index ranges per thread, as the sort (ParticleStore::reorder):
+// each part's lines start in its own thread's cache.
 void Simulation::refresh_spheres() {
-  const std::size_t n = store_.size();
-  spheres_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) spheres_[i] << store_.position[i], store_.radius[i];
+  const auto n = static_cast<std::ptrdiff_t>(store_.size());
+  spheres_.resize(store_.size());
+#pragma omp parallel for num_threads(config_.threads) schedule(static) if (config_.threads > 1)
+  for (std::ptrdiff_t i = 0; i < n; ++i) spheres_[i] << store_.position[i], store_.radius[i];
   spheres_valid_ = true;
+}
+
+void Simulation::copy_references() {
+  const auto n = static_cast<std::ptrdiff_t>(store_.size());
+  reference_.resize(store_.size());
+#pragma omp parallel for num_threads(config_.threads) schedule(static) if (config_.threads > 1)
+  for (std::ptrdiff_t i = 0; i < n; ++i) reference_[i] = store_.position[i];
 }
 
 void Simulation::count_used_slots() {
@@ -115,11 +125,11 @@ void Simulation::rebuild() {
   carrier_.save(store_, list_);
   kept_.clear();
   if (outside_pending_) remove_outside();
-  grid_.sort(store_, 2.0 * max_radius_ + extra);
+  grid_.sort(store_, 2.0 * max_radius_ + extra, config_.threads);
   move_wall_slots(grid_.order());
   grid_.build_pairs(store_, extra, config_.threads, list_);
   carrier_.restore(store_, list_, config_.threads);
-  reference_ = store_.position;
+  copy_references();
   list_valid_ = true;
   partition_.valid = false;
   spheres_valid_ = false;

@@ -257,6 +257,7 @@ class Simulation {
 
   void count_used_slots();  // after a checkpoint restored slots_
   void refresh_spheres();
+  void copy_references();  // reference_ = the positions, at a rebuild
   bool needs_rebuild() const;
   void rebuild();
   void remove_outside();  // drops the particles outside the domain; counts them
