@@ -57,7 +57,7 @@ class NeighborGrid {
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> fill_;                 // counting-sort scratch, kept between rebuilds
   std::vector<Pairs> thread_pairs_, thread_apart_;  // per thread, kept between rebuilds
-  std::vector<std::size_t> thread_offsets_;          // where each thread's pairs go
+  std::vector<std::size_t> thread_offsets_;         // where each thread's pairs go
 
   std::int64_t cell_index(const Vec3& x) const;
   // The pairs (i, j > i) of particle i, into `touching` or `apart` by the distance now.

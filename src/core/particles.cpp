@@ -33,8 +33,8 @@ std::uint32_t ParticleStore::add(const Vec3& x, double r, double density, std::i
 // share no L3, and a line written by the other core costs ~200 ns to fetch
 // (docs/performance.md, session 27).
 template <class T>
-static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order,
-                    std::vector<T>& tmp, int threads) {
+static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp,
+                    int threads) {
   tmp.resize(order.size());
   const auto n = static_cast<std::ptrdiff_t>(order.size());
 #pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
