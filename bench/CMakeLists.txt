@@ -9,3 +9,7 @@ if(TARGET wetmix_runner)
   add_executable(wetmix_bench_case bench_case.cpp bench_state.cpp)
   target_link_libraries(wetmix_bench_case PRIVATE wetmix_runner wetmix_warnings)
 endif()
+# What a line written by one vCPU costs the other (docs/performance.md, session 27).
+find_package(Threads REQUIRED)
+add_executable(wetmix_bench_vcpus bench_vcpus.cpp)
+target_link_libraries(wetmix_bench_vcpus PRIVATE wetmix_warnings Threads::Threads)
