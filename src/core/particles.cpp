@@ -30,7 +30,7 @@ std::uint32_t ParticleStore::add(const Vec3& x, double r, double density, std::i
 // Each thread writes the new indices its part will own at the next force pass
 // (about equal halves on two: the split of partition_pairs moves little), so
 // that their lines start in its own cache: the two vCPUs of the bench machine
-// share no L3, and a line written by the other core costs ~200 ns to fetch
+// share no L3, and a line written by the other core takes ~150 ns to arrive
 // (docs/performance.md, session 27).
 template <class T>
 static void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp,
