@@ -32,6 +32,29 @@ if(WETMIX_NATIVE AND NOT WETMIX_TSAN)
 endif()
 
 find_package(OpenMP REQUIRED)
+# The OpenMP runtime under GCC's code: LLVM's libomp (Debian's libomp-14-dev) where it is
+# installed, which implements libgomp's entry points. On the 2-vCPU bench machine the mixer step
+# ran 1.5-2.5 % faster on two threads and ~1 % on one than on libgomp, bit for bit the same
+# (docs/performance.md, session 28). WETMIX_OPENMP=gomp keeps GCC's own runtime.
+set(WETMIX_OPENMP "auto" CACHE STRING "OpenMP runtime of a GCC build: auto (libomp when found), llvm, gomp")
+set_property(CACHE WETMIX_OPENMP PROPERTY STRINGS auto llvm gomp)
+if(NOT WETMIX_OPENMP MATCHES "^(auto|llvm|gomp)$")
+  message(FATAL_ERROR "WETMIX_OPENMP=${WETMIX_OPENMP}: expected auto, llvm or gomp")
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT WETMIX_OPENMP STREQUAL "gomp")
+  find_library(WETMIX_LIBOMP NAMES omp HINTS /usr/lib/llvm-14/lib)
+  if(WETMIX_LIBOMP)
+    find_package(Threads REQUIRED)
+    # Compiled with -fopenmp as before; linked to libomp instead of libgomp.
+    set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_LINK_LIBRARIES ${WETMIX_LIBOMP}
+                                                    Threads::Threads)
+    message(STATUS "OpenMP runtime: ${WETMIX_LIBOMP}")
+  elseif(WETMIX_OPENMP STREQUAL "llvm")
+    message(FATAL_ERROR "WETMIX_OPENMP=llvm: libomp not found (package libomp-14-dev)")
+  else()
+    message(STATUS "OpenMP runtime: libgomp (libomp not found: package libomp-14-dev)")
+  endif()
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)

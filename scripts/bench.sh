@@ -15,8 +15,9 @@ mkdir -p "$states"
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-ACTIVE}
 # Each thread kept on its own core, as HPC users run OpenMP codes (and mpirun binds ranks):
 # unbound, the scheduler moved the two threads between the vCPUs, ~4 % of a two-thread step
-# (docs/performance.md, session 21).
-export OMP_PROC_BIND=${OMP_PROC_BIND:-close} OMP_PLACES=${OMP_PLACES:-cores}
+# (docs/performance.md, session 21). Places are hardware threads, spread: one per core on an SMT
+# machine too, and libomp reads this VM's two vCPUs as one core's two threads (session 28).
+export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}
 bench=$build/bench/wetmix_bench_case
 [[ -x $bench ]] || { echo "scripts/bench.sh: $bench missing (build first)" >&2; exit 2; }
 uptime

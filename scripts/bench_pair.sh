@@ -31,7 +31,7 @@ order=${ORDER:-together}
 threads=${THREADS:-1}
 if [[ $order == alternate ]]; then
   export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-ACTIVE}
-  export OMP_PROC_BIND=${OMP_PROC_BIND:-close} OMP_PLACES=${OMP_PLACES:-cores}
+  export OMP_PROC_BIND=${OMP_PROC_BIND:-spread} OMP_PLACES=${OMP_PLACES:-threads}  # as bench.sh
 else
   export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 fi

@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # Installs the Debian packages wetmix needs, only those that are missing.
 # Usage: scripts/setup.sh [--with-peer] [--with-tsan]   (--with-peer adds LIGGGHTS for bench/;
-# --with-tsan clang 14 and LLVM's libomp for scripts/tsan.sh; OpenMPI is always there: compare over mpirun)
+# --with-tsan clang 14 for scripts/tsan.sh; OpenMPI is always there: compare over mpirun; LLVM's
+# libomp too: the OpenMP runtime of the build, CMakeLists.txt)
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
   libeigen3-dev libassimp-dev libembree-dev libosmesa6-dev libpng-dev libhdf5-dev
   libgtest-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev gnuplot-nox
-  openmpi-bin libopenmpi-dev
+  openmpi-bin libopenmpi-dev libomp-14-dev
   python3-h5py xz-utils)  # scripts/thin_frames.py and long_run.sh: runs carried across sessions
 for option in "$@"; do
   case $option in
     --with-peer) packages+=(liggghts) ;;
-    --with-tsan) packages+=(clang-14 libomp-14-dev) ;;
+    --with-tsan) packages+=(clang-14) ;;
     *) echo "setup: unknown option $option (--with-peer, --with-tsan)" >&2; exit 2 ;;
   esac
 done
