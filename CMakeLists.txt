@@ -34,7 +34,7 @@ endif()
 find_package(OpenMP REQUIRED)
 # The OpenMP runtime under GCC's code: LLVM's libomp (Debian's libomp-14-dev) where it is
 # installed, which implements libgomp's entry points. On the 2-vCPU bench machine the mixer step
-# ran 1.5-2.5 % faster on two threads and ~1 % on one than on libgomp, bit for bit the same
+# ran 1.3-1.4 % faster on two threads and 0.7 % on one than on libgomp, bit for bit the same
 # (docs/performance.md, session 28). WETMIX_OPENMP=gomp keeps GCC's own runtime.
 set(WETMIX_OPENMP "auto" CACHE STRING "OpenMP runtime of a GCC build: auto (libomp when found), llvm, gomp")
 set_property(CACHE WETMIX_OPENMP PROPERTY STRINGS auto llvm gomp)
